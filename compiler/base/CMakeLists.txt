@@ -1,0 +1,6 @@
+add_library(btgc_base STATIC source.cpp symbol.cpp edit_distance.cpp file_system.cpp)
+target_include_directories(btgc_base PUBLIC ${BTGC_SOURCE_ROOT})
+
+add_executable(btgc_base_test base_test.cpp)
+target_link_libraries(btgc_base_test PRIVATE btgc_base doctest::doctest)
+doctest_discover_tests(btgc_base_test)

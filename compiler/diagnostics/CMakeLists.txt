@@ -1,0 +1,2 @@
+add_library(btgc_diagnostics STATIC diagnostics.cpp)
+target_link_libraries(btgc_diagnostics PUBLIC btgc_base)
