@@ -1,0 +1,26 @@
+# The two commands of the README: `make run` (the main job on an example) and `make test`.
+# Each does its own set-up: missing Debian packages are installed, then the project is built.
+BUILD ?= build
+JOBS  ?= 2
+EXAMPLE ?= examples/blocks.btg
+BTGC := $(BUILD)/btgc
+
+.PHONY: setup configure build run test clean
+
+setup:
+	@bash scripts/setup.sh
+
+configure: setup
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	$(BTGC) ground $(EXAMPLE)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+clean:
+	rm -rf $(BUILD)
