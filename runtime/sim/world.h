@@ -1,0 +1,166 @@
+// The simulated physical world of one run or trial: a Simbody multibody system built from a
+// model::Scene. It owns physics only — poses, velocities, joint values, contacts, welds — and no
+// symbolic state: predicates are sensed from it (runtime/sense), motions are commanded through
+// joint setpoints (runtime/arm).
+//
+// Frames and units (SI throughout: m, rad, kg, s, N, N·m):
+// - World frame: z up, gravity -9.81 along z. The floor is a plane at floorHeight(): the lower of
+//   z = 0 and the lowest bottom face of any scene body. Everything that falls lands on it.
+// - Body poses (pose()) are the pose of the body's own frame in the world. For boxes, cylinders
+//   and spheres that frame sits at the geometric centre (cylinder axis = body z); for a region,
+//   at the centre of the marked area; for a robot, at its URDF root link. The scene's Pose
+//   (position + yaw about z) is the initial value.
+// - A robot's arm joints (jointNames()) are the moving URDF joints from the root link to the TCP
+//   link, in chain order; q, qdot and setpoints are in that order. tcpPose() is the TCP link's
+//   frame in the world (for the Panda: z along the approach direction, fingers open along y).
+// - Gripper width is the distance between the two fingers (sum of the finger joint values).
+// - BodyIndex is the index of the body in model::Scene::bodies (= TaskSet::objects[i].scene_body).
+//   Functions given an index of the wrong role (e.g. q() of an object) throw std::invalid_argument.
+//
+// Time advances only through advance()/settle(). The controller (joint PD + gravity, Coriolis and
+// payload compensation, torques clamped at the URDF effort limits) runs inside the physics; the
+// arm layer updates the setpoint once per control tick. Grasping is assisted: when the gripper
+// closes on an object whose centre lies between the fingers (and that fits the opening), the
+// object is welded to the hand; commanding the gripper open again releases it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "compiler/diagnostics/diagnostics.h"
+#include "compiler/model/domain.h"
+#include "runtime/sim/robot_model.h"
+
+namespace btgc::sim {
+
+using BodyIndex = std::uint32_t;                    // into model::Scene::bodies
+inline constexpr BodyIndex kFloor = ~BodyIndex{0} - 1;  // the floor plane (not a scene body)
+
+struct WorldOptions {
+  double accuracy = 1e-3;            // integrator (SemiExplicitEuler2) relative accuracy
+  double contact_stiffness = 2e4;    // N/m per contact point
+  double contact_dissipation = 30;   // s/m, Hunt–Crossley
+  double friction = 0.6;             // Coulomb coefficient (stiction and sliding)
+  double gravity = 9.81;             // m/s², along -z
+};
+
+struct JointLimit {
+  double lower = 0, upper = 0;  // rad (revolute) or m (prismatic)
+  double max_velocity = 0;      // rad/s or m/s
+  double max_effort = 0;        // N·m or N: the controller's torque clamp
+};
+
+// What the arm layer asks the controller to track. qddot may be left empty (= zero); when given it
+// adds the inverse-dynamics feed-forward M(q)·qddot.
+struct JointSetpoint {
+  Eigen::VectorXd q, qdot, qddot;
+};
+
+struct BodyVelocity {
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();   // of the body frame's origin, world frame
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();  // world frame
+};
+
+// Everything one body touches, summed per other body (for the senses: what does x rest on?).
+struct Contact {
+  BodyIndex other = kFloor;      // a scene body or kFloor
+  int points = 0;                // contact points (box corners) involved
+  double normal_force = 0;       // N, total, from the elastic contact model (0 for mere touching)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, from `other` into this body
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();   // mean contact point, world frame
+  double max_depth = 0;          // deepest penetration, m (negative: a gap within tolerance)
+};
+
+// A copy of the whole physical state (bodies, joints, setpoints, grasps, time). Cheap to copy;
+// valid only for the World it came from.
+class WorldSnapshot {
+ public:
+  double time() const;
+
+ private:
+  friend class World;
+  struct Data;
+  std::shared_ptr<const Data> data_;
+};
+
+class World {
+ public:
+  // Builds the world. `robots` must hold the model of every robot's urdf_path (loadSceneRobots).
+  // Returns null after reporting diagnostics (E06x) for a scene the world cannot simulate.
+  static std::unique_ptr<World> build(const model::Domain& domain, const model::Scene& scene,
+                                      const RobotModels& robots, DiagnosticSink& diags,
+                                      const WorldOptions& options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // ---- bodies of the scene
+  std::size_t bodyCount() const;
+  std::optional<BodyIndex> findBody(std::string_view name) const;
+  const std::string& name(BodyIndex body) const;    // "floor" for kFloor
+  model::BodyRole role(BodyIndex body) const;
+  const model::Shape& shape(BodyIndex body) const;
+  double mass(BodyIndex body) const;                // objects; 0 for fixtures and robots
+  std::vector<BodyIndex> bodies(model::BodyRole role) const;
+  double floorHeight() const;
+
+  // ---- time
+  double time() const;
+  void advance(double dt);        // simulates dt seconds (dt > 0)
+  void settle(double seconds);    // arms hold their setpoint positions (qdot, qddot := 0)
+
+  // ---- robots
+  const RobotModel& robotModel(BodyIndex robot) const;
+  Eigen::Isometry3d basePose(BodyIndex robot) const;
+  const std::vector<std::string>& jointNames(BodyIndex robot) const;
+  const std::vector<JointLimit>& jointLimits(BodyIndex robot) const;
+  Eigen::VectorXd q(BodyIndex robot) const;
+  Eigen::VectorXd qdot(BodyIndex robot) const;
+  void setSetpoint(BodyIndex robot, const JointSetpoint& setpoint);
+  const JointSetpoint& setpoint(BodyIndex robot) const;
+  // The torques the controller applied at the last evaluation, after clamping at the limits.
+  Eigen::VectorXd jointTorques(BodyIndex robot) const;
+  Eigen::Isometry3d tcpPose(BodyIndex robot) const;
+
+  void setGripperCommand(BodyIndex robot, double width);  // clamped to [0, gripperMaxWidth]
+  double gripperCommand(BodyIndex robot) const;
+  double gripperWidth(BodyIndex robot) const;             // measured
+  double gripperMaxWidth(BodyIndex robot) const;
+  std::optional<BodyIndex> heldObject(BodyIndex robot) const;
+
+  // ---- objects (free bodies); pose() also answers for fixtures, robots (base) and regions
+  Eigen::Isometry3d pose(BodyIndex body) const;
+  BodyVelocity velocity(BodyIndex object) const;
+  // The point of the object that is welded to the TCP when grasped, in the object's frame: the
+  // scene's `grasp` keypoint if declared, else the centre.
+  Eigen::Vector3d graspPoint(BodyIndex object) const;
+  std::optional<BodyIndex> holder(BodyIndex object) const;  // the robot holding it
+  // Contacts of an object with everything else (points within `tolerance` of touching count).
+  std::vector<Contact> contacts(BodyIndex object, double tolerance = 0.5e-3) const;
+
+  // ---- scenario set-up (teleports: no dynamics; call between runs or before one starts)
+  void setObjectPose(BodyIndex object, const Eigen::Isometry3d& pose);  // zero velocity; unwelds
+  // Arm to q (zero velocity), setpoint := q; a held object follows the hand.
+  void setJointPositions(BodyIndex robot, const Eigen::VectorXd& q);
+  // Moves the object onto the hand's grasp frame (its graspPoint at the TCP, its z axis against
+  // the approach direction, yaw `yaw` about the approach axis), closes the fingers on it and welds.
+  void placeInHand(BodyIndex robot, BodyIndex object, double yaw = 0);
+
+  // ---- snapshots
+  WorldSnapshot snapshot() const;
+  void restore(const WorldSnapshot& snapshot);
+
+ private:
+  struct Impl;
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace btgc::sim
