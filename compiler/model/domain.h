@@ -42,6 +42,8 @@ struct Type {
 // Quantities are stored in SI units: m, rad, kg, s.
 enum class ValueKind : std::uint8_t { Scalar, Length, Angle, Mass, Duration, Point, String };
 const char* valueKindName(ValueKind kind);  // "length"
+// "0.1m", "1.5708rad", "0.1kg", "2s", "3": a value in SI with its unit (dumps, messages).
+std::string formatQuantity(double si_value, ValueKind kind);
 
 // A parameter type is an object type or a value kind.
 struct ParamType {
@@ -168,6 +170,7 @@ struct Shape {
   enum class Kind : std::uint8_t { Box, Cylinder, Sphere, Region, Urdf } kind = Kind::Box;
   Vec3 size{0, 0, 0};    // box: x, y, z; cylinder: radius, height, 0; sphere: radius; region: x, y
   std::string urdf_path; // Kind::Urdf: resolved path of the file
+  std::string urdf_as_written;  // Kind::Urdf: the path in the source (stable across machines)
 };
 
 struct Pose {
@@ -239,6 +242,14 @@ struct TaskSet {
   std::optional<ObjectIndex> findObject(Symbol name) const;
 };
 
+// A number written without a unit where a quantity is expected (`0.05` for a length). The model
+// stores SI values, which no longer show this, so the checker records it here; lint reports W010.
+struct BareNumber {
+  double value = 0;
+  ValueKind expected = ValueKind::Length;
+  Span span;
+};
+
 // ---------- the domain
 
 struct Domain {
@@ -252,6 +263,7 @@ struct Domain {
   std::vector<PolicyTemplate> policies;
   std::vector<Scene> scenes;
   std::vector<TaskSet> task_sets;
+  std::vector<BareNumber> bare_numbers;  // for lint (W010), in source order
 
   const std::string& nameOf(Symbol s) const { return symbols.name(s); }
   bool isSubtype(TypeId sub, TypeId super) const;   // reflexive
@@ -264,6 +276,10 @@ struct Domain {
   std::optional<std::uint32_t> findTaskSet(std::string_view name) const;
   // Objects of a task set whose type is `type` or a subtype of it, in index order.
   std::vector<ObjectIndex> objectsOfType(const TaskSet& set, TypeId type) const;
+  // How `action` calls `policy`: for each policy parameter, the index of the action parameter of
+  // the same name (policies bind by name). nullopt if a name is missing or a type incompatible.
+  std::optional<std::vector<std::uint32_t>> policyArguments(const ActionSchema& action,
+                                                            const PolicyTemplate& policy) const;
 
   // "On(a, b)" / "not Clear(x)" renderings used by diagnostics, emitters and reports.
   std::string toString(const GroundLiteral& lit, const TaskSet& set) const;
