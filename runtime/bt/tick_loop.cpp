@@ -1,0 +1,36 @@
+// The fixed-rate tick loop: tick, let the backend advance its (fake or simulated) clock, repeat.
+#include <stdexcept>
+
+#include "runtime/bt/bt.h"
+
+namespace btgc::bt {
+
+RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
+              TickObserver* observer) {
+  if (!(options.tick_period > 0)) {
+    throw std::invalid_argument("RunOptions::tick_period must be positive");
+  }
+  RunContext context(tree, backend);
+  RunResult result;
+  // Half a period of slack so that accumulated floating-point time does not drop the last tick.
+  const double deadline = backend.time() + options.max_time + 0.5 * options.tick_period;
+  while (true) {
+    result.time = backend.time();
+    result.status = context.tickOnce();
+    ++result.ticks;
+    const bool running = result.status == NodeStatus::Running;
+    if (running && backend.time() + options.tick_period > deadline) {
+      result.timed_out = true;
+      context.haltTree();  // stops running policies; the halts join this tick's changes
+    }
+    if (observer) {
+      observer->onTick(context, TickRecord{result.ticks, result.time, result.status,
+                                           &context.lastChanges()});
+    }
+    if (!running || result.timed_out) break;
+    backend.advance(options.tick_period);
+  }
+  return result;
+}
+
+}  // namespace btgc::bt

@@ -1,0 +1,79 @@
+#include "runtime/bt/trace.h"
+
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+namespace btgc::bt {
+
+namespace {
+
+bool isControl(model::BtNode::Kind kind) {
+  return kind != model::BtNode::Kind::Condition && kind != model::BtNode::Kind::Action;
+}
+
+const char* kindName(model::BtNode::Kind kind) {
+  switch (kind) {
+    case model::BtNode::Kind::Sequence: return "Sequence";
+    case model::BtNode::Kind::Fallback: return "Fallback";
+    case model::BtNode::Kind::ReactiveSequence: return "ReactiveSequence";
+    case model::BtNode::Kind::ReactiveFallback: return "ReactiveFallback";
+    case model::BtNode::Kind::Condition: return "Condition";
+    case model::BtNode::Kind::Action: return "Action";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void TraceRecorder::onTick(const RunContext& run, const TickRecord& record) {
+  const Tree& tree = run.tree();
+  if (!wrote_header_) {
+    nlohmann::json nodes = nlohmann::json::array();
+    for (NodeIndex i = 0; i < tree.size(); ++i) {
+      nlohmann::json node{{"id", i}, {"kind", kindName(tree.kind(i))}, {"label", tree.label(i)}};
+      node["parent"] = tree.parent(i) == model::kNone ? nlohmann::json(nullptr)
+                                                       : nlohmann::json(tree.parent(i));
+      nodes.push_back(std::move(node));
+    }
+    out_ << nlohmann::json{{"trace", "btgc"}, {"version", 1}, {"nodes", std::move(nodes)}}.dump()
+         << '\n';
+    wrote_header_ = true;
+  }
+  nlohmann::json changes = nlohmann::json::array();
+  for (const StatusChange& change : *record.changes) {
+    nlohmann::json entry{change.node, statusName(change.from), statusName(change.to)};
+    if (!change.reason.empty()) entry.push_back(change.reason);
+    changes.push_back(std::move(entry));
+  }
+  nlohmann::json line{{"tick", record.tick},
+                      {"time", record.time},
+                      {"root", statusName(record.root)},
+                      {"changes", std::move(changes)}};
+  run.backend().addTraceFields(line);
+  out_ << line.dump() << '\n';
+}
+
+std::string compactChanges(const Tree& tree, const std::vector<StatusChange>& changes) {
+  std::string out;
+  for (const StatusChange& change : changes) {
+    const bool halted = change.from == NodeStatus::Running && change.to == NodeStatus::Idle;
+    if (change.to == NodeStatus::Idle && !halted) continue;  // a completed node being reset
+    if (!out.empty()) out += ' ';
+    if (isControl(tree.kind(change.node))) {
+      out += kindName(tree.kind(change.node));
+      out += '#' + std::to_string(change.node);
+    } else {
+      out += tree.label(change.node);
+    }
+    out += ':';
+    out += halted ? "HALTED" : statusName(change.to);
+  }
+  return out;
+}
+
+void CompactTrace::onTick(const RunContext& run, const TickRecord& record) {
+  text_ += std::to_string(record.tick) + ": " + compactChanges(run.tree(), *record.changes) + '\n';
+}
+
+}  // namespace btgc::bt
