@@ -1,0 +1,71 @@
+#include "runtime/arm/motion_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace btgc::arm {
+
+MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_start,
+                            const Eigen::Isometry3d& target, const MotionOptions& options) {
+  MotionPlan plan;
+  plan.target = target;
+  plan.straight_line = true;
+  const Eigen::Isometry3d start = chain.tipPose(q_start);
+  const double length = positionError(start, target);
+  const double turn = orientationError(start, target);
+  const int pieces = std::max(1, static_cast<int>(std::ceil(std::max(
+                                     length / options.waypoint_spacing,
+                                     turn / options.rotation_spacing))));
+  const Eigen::Quaterniond r0(start.linear()), r1(target.linear());
+
+  std::vector<JointVector> knots{q_start};
+  IkOptions ik = options.ik;
+  ik.restarts = 0;  // a waypoint far from its predecessor's solution is a flip, not a solution
+  for (int k = 1; k <= pieces; ++k) {
+    const double s = static_cast<double>(k) / pieces;
+    Eigen::Isometry3d waypoint = Eigen::Isometry3d::Identity();
+    waypoint.translation() = (1 - s) * start.translation() + s * target.translation();
+    waypoint.linear() = r0.slerp(s, r1).toRotationMatrix();
+    IkResult solved = solveIk(chain, waypoint, knots.back(), ik);
+    if (!solved.ok) {
+      plan.final_ik = solved;
+      plan.reason = "the straight line to the target leaves the arm's workspace " +
+                    std::to_string(static_cast<int>(std::lround(s * length * 1000))) +
+                    " mm along: " + solved.reason;
+      return plan;
+    }
+    if ((solved.q - knots.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
+      plan.final_ik = solved;
+      plan.reason = "the straight line to the target needs the arm to flip its configuration";
+      return plan;
+    }
+    knots.push_back(solved.q);
+    if (k == pieces) plan.final_ik = solved;
+  }
+  // The hand's pace along the line: the minimum-jerk peak rate 1.875/T times the length.
+  const double paced = std::max(1.875 * length / options.limits.max_tcp_speed,
+                                1.875 * turn / options.max_rotation_speed);
+  plan.trajectory.append(chain, JointPath(std::move(knots)), options.limits, paced);
+  plan.ok = true;
+  return plan;
+}
+
+MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
+                     const Eigen::Isometry3d& target, const MotionOptions& options) {
+  MotionPlan line = planStraightLine(chain, q_start, target, options);
+  if (line.ok || !options.allow_joint_space_fallback) return line;
+
+  MotionPlan plan;
+  plan.target = target;
+  plan.final_ik = solveIk(chain, target, q_start, options.ik);
+  if (!plan.final_ik.ok) {
+    plan.reason = plan.final_ik.reason;
+    return plan;
+  }
+  plan.trajectory.append(chain, JointPath({q_start, plan.final_ik.q}), options.limits);
+  plan.ok = true;
+  return plan;
+}
+
+}  // namespace btgc::arm

@@ -1,0 +1,44 @@
+// Plans the hand motions the primitives need as joint trajectories:
+//  - a straight Cartesian line (approach, descend, lift, retreat): IK at waypoints every
+//    `waypoint_spacing` along the line, each solve warm-started from the previous one, joined
+//    by a spline; so the hand really moves along the line (a top grasp descends vertically);
+//  - a reach: the straight line when it is feasible, otherwise a minimum-jerk joint-space move
+//    to an IK solution of the target (when the line leaves the workspace or needs a flip).
+#pragma once
+
+#include <string>
+
+#include "runtime/arm/ik.h"
+#include "runtime/arm/trajectory.h"
+
+namespace btgc::arm {
+
+struct MotionOptions {
+  IkOptions ik;
+  TrajectoryLimits limits;
+  double waypoint_spacing = 0.01;     // m between IK waypoints on a line
+  double rotation_spacing = 0.1;      // rad between waypoints when the hand turns
+  double max_rotation_speed = 1.0;    // rad/s of the hand along a line
+  double max_joint_jump = 0.35;       // rad between neighbouring waypoints; more = a flip
+  bool allow_joint_space_fallback = true;  // reach only
+};
+
+struct MotionPlan {
+  bool ok = false;
+  JointTrajectory trajectory;
+  bool straight_line = false;  // false: a joint-space move
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  IkResult final_ik;           // the solve for the target pose
+  std::string reason;          // when !ok: why, for the user (IK's reason when IK failed)
+};
+
+// The hand moves from its pose at q_start to `target` along a straight line (orientation
+// slerped). Fails when a waypoint has no IK solution or needs a joint jump.
+MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_start,
+                            const Eigen::Isometry3d& target, const MotionOptions& options = {});
+
+// A straight line if possible, else (when allowed) a joint-space move.
+MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
+                     const Eigen::Isometry3d& target, const MotionOptions& options = {});
+
+}  // namespace btgc::arm
