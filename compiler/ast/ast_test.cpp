@@ -1,0 +1,6 @@
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include "compiler/ast/ast.h"
+
+using namespace btgc;

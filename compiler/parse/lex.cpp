@@ -1,0 +1,163 @@
+#include "compiler/parse/lex.h"
+
+#include <cstdio>
+#include <string>
+
+#include "BtgLexer.h"
+#include "compiler/parse/utf8.h"
+
+namespace btgc::parse {
+namespace {
+
+using grammar::BtgLexer;
+
+// ANTLR 4.9 decodes UTF-8 into code points, which would make token indices code-point indices.
+// Feeding one code unit per byte instead (bytes >= 0x80 become U+0080..U+00FF) keeps every index
+// a byte offset; the grammar only ever needs to know "some non-ASCII byte" there.
+class ByteInputStream : public antlr4::ANTLRInputStream {
+ public:
+  explicit ByteInputStream(std::u32string units) { _data = std::move(units); }
+};
+
+// Reports the first few diagnostics of a kind one by one, then one summary for the rest, so a
+// binary file gives a handful of lines instead of millions.
+class CappedReporter {
+ public:
+  CappedReporter(DiagnosticSink& sink, DiagnosticKind kind, const char* what)
+      : sink_(sink), kind_(kind), what_(what) {}
+  // Returns the diagnostic when one is stored (to add a hint), else nullptr.
+  Diagnostic* report(Span span, std::string arg, std::size_t still_to_come) {
+    ++count_;
+    if (count_ <= kLexicalReportsPerKind) return &sink_.report(kind_, span, {std::move(arg)});
+    if (count_ > kLexicalReportsPerKind + 1) return nullptr;
+    Diagnostic& d = sink_.report(kind_, span, {std::move(arg)});
+    if (still_to_come > 0)
+      d.message += ", and " + std::to_string(still_to_come) + " more " + what_ +
+                   " after it (not reported one by one)";
+    return &d;
+  }
+
+ private:
+  DiagnosticSink& sink_;
+  DiagnosticKind kind_;
+  const char* what_;
+  std::size_t count_ = 0;
+};
+
+std::string hexByte(unsigned char byte) {
+  char buffer[3];
+  std::snprintf(buffer, sizeof buffer, "%02X", byte);
+  return buffer;
+}
+
+std::uint32_t decodeCodePoint(const std::string& text, std::size_t at, std::size_t length) {
+  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[at + i]); };
+  if (length == 1) return byte(0);
+  std::uint32_t cp = byte(0) & (0xFF >> (length + 1));
+  for (std::size_t i = 1; i < length; ++i) cp = (cp << 6) | (byte(i) & 0x3F);
+  return cp;
+}
+
+// How a stray character is shown in a message: itself when visible, else its code point.
+std::string displayCharacter(const std::string& text, std::size_t at, std::size_t length) {
+  std::uint32_t cp = decodeCodePoint(text, at, length);
+  bool visible = (cp > 0x20 && cp < 0x7F) || (cp >= 0xA1 && cp != 0xAD && !(cp >= 0x2000 && cp <= 0x206F) &&
+                                              cp != 0xFEFF && !(cp >= 0xFFF0 && cp <= 0xFFFF));
+  if (visible) return text.substr(at, length);
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(cp));
+  return buffer;
+}
+
+const char* strayCharacterHint(unsigned char first) {
+  if (first >= 0x80) return "only ASCII may appear outside comments and strings";
+  switch (first) {
+    case '#': return "comments start with // or /*";
+    case '\'': return "strings are written in double quotes";
+    case '&': case '!': case '~': return "negate a literal with 'not'";
+    default: return "";
+  }
+}
+
+}  // namespace
+
+LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics) {
+  const std::string& text = source.text();
+  LexedFile out;
+
+  std::u32string units(text.size(), U' ');
+  for (std::size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
+  // A leading byte-order mark is an editor artefact, not a character of the program.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) units[0] = units[1] = units[2] = U' ';
+
+  std::vector<std::uint32_t> invalid = invalidUtf8Bytes(text);
+  CappedReporter invalid_bytes(diagnostics, DiagnosticKind::InvalidUtf8, "invalid bytes");
+  for (std::size_t i = 0; i < invalid.size(); ++i) {
+    std::uint32_t at = invalid[i];
+    units[at] = U' ';  // lexed as a space: one bad byte must not split or join tokens
+    Diagnostic* d = invalid_bytes.report(Span{file, at, at + 1},
+                                         hexByte(static_cast<unsigned char>(text[at])),
+                                         invalid.size() - i - 1);
+    if (d != nullptr && i == 0) d->hint = "save the file as UTF-8";
+  }
+
+  ByteInputStream input(std::move(units));
+  BtgLexer lexer(&input);
+  lexer.removeErrorListeners();  // every input matches some rule (ERROR_CHAR), but be safe
+
+  // Stray characters are reported after lexing, so the summary can say how many there were.
+  std::vector<Token> stray;
+  out.tokens.reserve(text.size() / 5 + 16);
+  std::uint32_t continuation_end = 0;  // bytes of a multi-byte character already reported
+  for (;;) {
+    std::unique_ptr<antlr4::Token> t = lexer.nextToken();
+    const std::size_t type = t->getType();
+    if (type == antlr4::Token::EOF) break;
+    Token token{type, static_cast<std::uint32_t>(t->getStartIndex()),
+                static_cast<std::uint32_t>(t->getStopIndex() + 1)};
+    const Span span{file, token.begin, token.end};
+    switch (type) {
+      case BtgLexer::LINE_COMMENT:
+      case BtgLexer::BLOCK_COMMENT:
+        out.comments.push_back({text.substr(token.begin, token.end - token.begin), span});
+        break;
+      case BtgLexer::UNTERMINATED_COMMENT: {
+        out.comments.push_back({text.substr(token.begin, token.end - token.begin), span});
+        diagnostics.report(DiagnosticKind::UnterminatedComment, Span{file, token.begin, token.begin + 2})
+            .hint = "close the comment with */ (block comments do not nest)";
+        break;
+      }
+      case BtgLexer::UNTERMINATED_STRING:
+        diagnostics.report(DiagnosticKind::UnterminatedString, span).hint =
+            "close the string with \" on the same line";
+        token.type = BtgLexer::STRING;
+        token.unterminated = true;
+        out.tokens.push_back(token);
+        break;
+      case BtgLexer::ERROR_CHAR:
+        if (token.begin < continuation_end) break;
+        {
+          std::size_t length = utf8SequenceLength(text, token.begin);
+          if (length == 0) length = 1;  // cannot happen (invalid bytes became spaces); be safe
+          continuation_end = token.begin + static_cast<std::uint32_t>(length);
+          stray.push_back(Token{type, token.begin, continuation_end});
+        }
+        break;
+      default:
+        out.tokens.push_back(token);
+    }
+  }
+
+  CappedReporter stray_characters(diagnostics, DiagnosticKind::InvalidCharacter,
+                                  "unexpected characters");
+  for (std::size_t i = 0; i < stray.size(); ++i) {
+    const Token& s = stray[i];
+    Diagnostic* d = stray_characters.report(
+        Span{file, s.begin, s.end}, displayCharacter(text, s.begin, s.end - s.begin),
+        stray.size() - i - 1);
+    if (d != nullptr) d->hint = strayCharacterHint(static_cast<unsigned char>(text[s.begin]));
+  }
+  return out;
+}
+
+}  // namespace btgc::parse

@@ -1,0 +1,34 @@
+// Lexing: source bytes -> the significant tokens of a file, plus its comments. Lexical errors
+// (E003 invalid UTF-8, E010 stray character, E011 unterminated comment, E012 unterminated
+// string) are reported here, and never reach the parser: stray characters are dropped and an
+// unterminated string still becomes a STRING token, so each mistake is reported once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "compiler/ast/ast.h"
+#include "compiler/base/source.h"
+#include "compiler/diagnostics/diagnostics.h"
+
+namespace btgc::parse {
+
+struct Token {
+  std::size_t type = 0;     // a grammar::BtgLexer token type
+  std::uint32_t begin = 0;  // byte offsets, [begin, end)
+  std::uint32_t end = 0;
+  bool unterminated = false;  // a STRING without its closing quote (already reported)
+};
+
+struct LexedFile {
+  std::vector<Token> tokens;             // no comments, whitespace or stray characters
+  std::vector<ast::Comment> comments;    // every comment, in order, with its markers
+};
+
+// How many diagnostics of one lexical kind are reported one by one before a single summary.
+inline constexpr std::size_t kLexicalReportsPerKind = 5;
+
+LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics);
+
+}  // namespace btgc::parse
