@@ -1,0 +1,34 @@
+#include "compiler/driver/check_command.h"
+
+#include <ostream>
+
+#include "compiler/check/check.h"
+
+namespace btgc::driver {
+
+int RunCheck(const CheckCommandOptions& options, DriverContext& context) {
+  if (options.dump != DumpKind::None && options.diagnostics.format != DiagnosticFormat::Text)
+    return context.usageError("check",
+                              "--dump writes text to stdout; it cannot be combined with "
+                              "--diagnostics-format=json or sarif, which write there too");
+
+  CheckOptions check_options;
+  check_options.import_paths = context.importPaths(options.diagnostics.import_dirs);
+  DiagnosticReporter reporter(context, options.diagnostics);
+  for (const std::string& file : options.files) {
+    SourceMap sources;
+    DiagnosticSink diagnostics;
+    CheckResult result = Check(file, context.fs, sources, check_options, diagnostics);
+    // Dumps show what the checker understood even when it reported errors, which is what a
+    // test of error recovery wants to see; the model exists only for error-free input.
+    if (options.dump == DumpKind::Ast && !result.files.empty())
+      context.out << ast::dump(result.files.front(), sources);
+    if (options.dump == DumpKind::Model && result.domain)
+      context.out << model::dump(*result.domain);
+    reporter.add(sources, diagnostics, file);
+  }
+  reporter.finish();
+  return static_cast<int>(reporter.exitCode());
+}
+
+}  // namespace btgc::driver

@@ -1,0 +1,161 @@
+// The command line. This is the only file that includes CLI11 (it costs ~11 s to compile):
+// subcommands live in <name>_command.{h,cpp} and receive plain option structs filled here.
+#include "compiler/driver/driver.h"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "compiler/driver/check_command.h"
+#include "compiler/driver/driver_context.h"
+#include "compiler/driver/lint_command.h"
+
+namespace btgc::driver {
+namespace {
+
+// Binds subcommands to their option structs and remembers which one the command line chose.
+class CommandRegistry {
+ public:
+  explicit CommandRegistry(DriverContext& context) : context_(context) {}
+
+  template <typename Options>
+  struct Added {
+    Options& options;
+    CLI::App* command;
+  };
+
+  // Adds `name` to `app`; when the command line selects it, `run(options, context)` runs.
+  template <typename Options>
+  Added<Options> add(CLI::App& app, const std::string& name, const std::string& description,
+                     const std::string& examples,
+                     int (*run)(const Options&, DriverContext&)) {
+    auto options = std::make_shared<Options>();
+    storage_.push_back(options);
+    CLI::App* command = app.add_subcommand(name, description);
+    command->footer("\nExamples:\n" + examples);
+    command->callback([this, options, run] {
+      selected_ = [this, options, run] { return run(*options, context_); };
+    });
+    return {*options, command};
+  }
+
+  bool hasSelection() const { return static_cast<bool>(selected_); }
+  int runSelected() { return selected_(); }
+
+ private:
+  DriverContext& context_;
+  std::vector<std::shared_ptr<void>> storage_;  // the option structs CLI11 writes into
+  std::function<int()> selected_;
+};
+
+// The flags shared by every command that compiles .btg files.
+void addDiagnosticFlags(CLI::App* command, DiagnosticOptions& options) {
+  static const std::map<std::string, DiagnosticFormat> formats{
+      {"text", DiagnosticFormat::Text},
+      {"json", DiagnosticFormat::Json},
+      {"sarif", DiagnosticFormat::Sarif}};
+  static const std::map<std::string, ColorMode> colors{
+      {"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}};
+  command->add_option("--diagnostics-format", options.format,
+                      "How diagnostics are written: text (stderr), json or sarif (stdout)")
+      ->transform(CLI::CheckedTransformer(formats))
+      ->default_str("text");
+  command->add_option("-I,--import-dir", options.import_dirs,
+                      "Search DIR for imports, after the importing file's folder (repeatable)")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
+  command->add_flag("--werror", options.werror, "Treat warnings as errors (and exit 1)");
+  command->add_option("--color", options.color, "Colour text diagnostics: auto, always, never")
+      ->transform(CLI::CheckedTransformer(colors))
+      ->default_str("auto");
+}
+
+// Every subcommand is registered here, in the order `btgc --help` lists them. To add one:
+// write <name>_command.{h,cpp} with an options struct and `int Run<Name>(const Options&,
+// DriverContext&)`, include its header above, and add one block below that declares its flags.
+void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
+  {
+    auto [options, command] = registry.add<CheckCommandOptions>(
+        app, "check", "Parse, resolve and type-check .btg files and their imports",
+        "  btgc check examples/blocks.btg\n"
+        "  btgc check -I vendor/btg domain.btg tasks.btg\n"
+        "  btgc check --dump=model examples/cover.btg\n"
+        "  btgc check --diagnostics-format=sarif examples/*.btg > btgc.sarif\n",
+        RunCheck);
+    static const std::map<std::string, DumpKind> dumps{{"ast", DumpKind::Ast},
+                                                       {"model", DumpKind::Model}};
+    command->add_option("files", options.files, ".btg files to check")
+        ->required()
+        ->type_name("FILE");
+    command->add_option("--dump", options.dump, "Print the AST or the checked model on stdout")
+        ->transform(CLI::CheckedTransformer(dumps));
+    addDiagnosticFlags(command, options.diagnostics);
+  }
+  {
+    auto [options, command] = registry.add<LintCommandOptions>(
+        app, "lint", "Check .btg files, then lint their action models (warnings W0xx)",
+        "  btgc lint examples/blocks.btg\n"
+        "  btgc lint --werror examples/*.btg\n"
+        "  btgc lint --allow W005 --allow unused-policy domain.btg\n"
+        "  (in a file: `// btg-allow(W004)` silences W004 on its line and the next)\n",
+        RunLint);
+    command->add_option("files", options.files, ".btg files to lint")
+        ->required()
+        ->type_name("FILE");
+    command->add_option("--allow", options.allow,
+                        "Never report this warning (code or name; repeatable)")
+        ->type_name("W0xx")
+        ->allow_extra_args(false);
+    addDiagnosticFlags(command, options.diagnostics);
+  }
+}
+
+// The subcommand a failed command line was about, for the hint ("btgc lint --help").
+std::string failedCommandName(const CLI::App& app) {
+  for (const CLI::App* command : app.get_subcommands({}))
+    if (command->parsed()) return command->get_name();
+  return "";
+}
+
+}  // namespace
+
+int Run(const std::vector<std::string>& args, const FileSystem& fs, std::ostream& out,
+        std::ostream& err, const DriverEnvironment& environment) {
+  DriverContext context{fs, out, err, environment};
+  CommandRegistry registry(context);
+
+  CLI::App app("btgc: a compiler for behavior-tree grounding (.btg files)", "btgc");
+  app.set_version_flag("--version", std::string("btgc ") + Version(), "Print the version");
+  app.require_subcommand(1);
+  app.footer("\nExit codes: 0 ok, 1 errors in the input, 2 usage, 3 grounding incomplete, "
+             "4 task failed at run time, 5 internal error.\nRun 'btgc COMMAND --help' for a "
+             "command's options and examples.");
+  registerSubcommands(app, registry);
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    return context.usageError(failedCommandName(app), e.what());
+  }
+  if (!registry.hasSelection()) return context.usageError("", "no command given");
+  return registry.runSelected();
+}
+
+int Run(const std::vector<std::string>& args, const FileSystem& fs, std::ostream& out,
+        std::ostream& err) {
+  DriverEnvironment environment = DriverEnvironment::fromProcess(nullptr);
+  environment.stderr_is_terminal = false;  // `err` is whatever stream the caller passed
+  return Run(args, fs, out, err, environment);
+}
+
+}  // namespace btgc::driver

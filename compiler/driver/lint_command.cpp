@@ -1,0 +1,37 @@
+#include "compiler/driver/lint_command.h"
+
+#include "compiler/check/check.h"
+#include "compiler/check/lint.h"
+
+namespace btgc::driver {
+
+int RunLint(const LintCommandOptions& options, DriverContext& context) {
+  LintOptions lint_options;
+  for (const std::string& code : options.allow) {
+    std::optional<DiagnosticKind> kind = kindFromCode(code);
+    if (!kind)
+      return context.usageError("lint", "--allow " + code + ": no such diagnostic code or name");
+    if (info(*kind).severity != Severity::Warning)
+      return context.usageError("lint", "--allow " + code + ": only warnings (W0xx) can be "
+                                        "allowed; errors must be fixed");
+    lint_options.allowed.insert(*kind);
+  }
+
+  CheckOptions check_options;
+  check_options.import_paths = context.importPaths(options.diagnostics.import_dirs);
+  DiagnosticOptions diagnostic_options = options.diagnostics;
+  diagnostic_options.allowed.insert(lint_options.allowed.begin(), lint_options.allowed.end());
+  DiagnosticReporter reporter(context, diagnostic_options);
+  for (const std::string& file : options.files) {
+    SourceMap sources;
+    DiagnosticSink diagnostics;
+    CheckResult result = Check(file, context.fs, sources, check_options, diagnostics);
+    // Lint reasons about a consistent model; with errors there is none, and the errors say why.
+    if (result.domain) Lint(*result.domain, result.files, lint_options, diagnostics);
+    reporter.add(sources, diagnostics, file);
+  }
+  reporter.finish();
+  return static_cast<int>(reporter.exitCode());
+}
+
+}  // namespace btgc::driver
