@@ -1,0 +1,94 @@
+// Parse/check benchmark: times Parse() alone, Check() (load + parse + imports + resolve + types)
+// and Lint() on one file, repeated, and reports the best time of each and the peak RSS.
+//
+//   btgc_bench_parse FILE [--repeat N]      (bench/parse/run.sh generates FILE and runs this)
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "compiler/check/check.h"
+#include "compiler/check/lint.h"
+#include "compiler/parse/parse.h"
+
+using namespace btgc;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+long peakRssKilobytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // kilobytes on Linux
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s FILE [--repeat N]\n", argv[0]);
+    return 2;
+  }
+  const std::string path = argv[1];
+  int repeat = 5;
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+
+  RealFileSystem fs;
+  FileSystem::Status status;
+  std::string reason;
+  std::optional<std::string> text = fs.read(path, status, reason);
+  if (!text) {
+    std::fprintf(stderr, "cannot read %s: %s\n", path.c_str(), reason.c_str());
+    return 1;
+  }
+  const std::size_t lines = static_cast<std::size_t>(std::count(text->begin(), text->end(), '\n'));
+
+  CheckOptions check_options;
+  check_options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
+
+  double best_parse = 1e300, best_check = 1e300, best_lint = 1e300;
+  std::size_t declarations = 0, diagnostics = 0, errors = 0;
+  for (int round = 0; round < repeat; ++round) {
+    {
+      SourceMap sources;
+      FileId file = sources.add(path, *text);
+      DiagnosticSink sink;
+      auto start = Clock::now();
+      ast::File ast = Parse(sources, file, ParseOptions{}, sink);
+      best_parse = std::min(best_parse, millisecondsSince(start));
+      declarations = ast.decls.size();
+    }
+    SourceMap sources;
+    DiagnosticSink sink;
+    auto start = Clock::now();
+    CheckResult result = Check(path, fs, sources, check_options, sink);
+    best_check = std::min(best_check, millisecondsSince(start));
+    if (result.domain) {
+      start = Clock::now();
+      Lint(*result.domain, result.files, LintOptions{}, sink);
+      best_lint = std::min(best_lint, millisecondsSince(start));
+    }
+    diagnostics = sink.diagnostics().size();
+    errors = sink.errorCount();
+  }
+
+  std::printf("file           %s\n", path.c_str());
+  std::printf("size           %zu lines, %.1f MB, %zu declarations\n", lines,
+              static_cast<double>(text->size()) / (1 << 20), declarations);
+  std::printf("parse          %8.1f ms   (%.0f lines/s)\n", best_parse, lines / (best_parse / 1e3));
+  std::printf("check          %8.1f ms   (load + parse + imports + resolve + types)\n", best_check);
+  if (best_lint < 1e300) std::printf("lint           %8.1f ms\n", best_lint);
+  std::printf("peak RSS       %8.1f MB\n", peakRssKilobytes() / 1024.0);
+  std::printf("diagnostics    %zu (%zu errors)   best of %d runs\n", diagnostics, errors, repeat);
+  // The generated domain is valid: an error means the checker (or the generator) is wrong.
+  return errors == 0 ? 0 : 1;
+}
