@@ -35,9 +35,11 @@ struct RobotModel {
   std::vector<std::string> gripper_joints;  // prismatic joints off that chain (the fingers)
 };
 
-// Reads, checks and parses a URDF file. Returns null after reporting at least one error.
+// Reads, checks and parses a URDF file. Returns null after reporting at least one error; a file
+// that cannot be read is reported at `requested_at` (the scene body that names it).
 std::shared_ptr<const RobotModel> loadRobotModel(const std::string& path, const FileSystem& fs,
-                                                 SourceMap& sources, DiagnosticSink& diags);
+                                                 SourceMap& sources, DiagnosticSink& diags,
+                                                 Span requested_at = {});
 // The same for a file whose text is already in `sources`.
 std::shared_ptr<const RobotModel> parseRobotModel(FileId file, const SourceMap& sources,
                                                   DiagnosticSink& diags);

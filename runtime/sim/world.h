@@ -157,8 +157,9 @@ class World {
   WorldSnapshot snapshot() const;
   void restore(const WorldSnapshot& snapshot);
 
+  struct Impl;  // defined in runtime/sim/world_impl.h, for runtime/sim's own files only
+
  private:
-  struct Impl;
   explicit World(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,83 @@
+#include "runtime/sim/arm_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace btgc::sim {
+namespace {
+
+constexpr double kFingerPositionGain = 20;  // 1/s: desired finger speed per metre of error
+constexpr double kFingerVelocityGain = 3;   // N·s/m
+
+double clamp(double value, double limit) { return std::clamp(value, -limit, limit); }
+
+}  // namespace
+
+void refreshControlGains(const World::Impl& world, const SimTK::State& state, RobotInstance& robot) {
+  SimTK::Matrix M;
+  world.matter.calcM(state, M);
+  std::size_t n = robot.arm_mobods.size();
+  robot.control.kp.resize(n);
+  robot.control.kd.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int u = world.matter.getMobilizedBody(robot.arm_mobods[i]).getFirstUIndex(state);
+    double inertia = std::max(M(u, u), 1e-4);
+    robot.control.kp[i] = robot.limits[i].max_effort / kSaturationError;
+    robot.control.kd[i] = 2 * std::sqrt(robot.control.kp[i] * inertia);
+  }
+}
+
+void ArmControlForce::calcForce(const SimTK::State& state,
+                                SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                                SimTK::Vector_<SimTK::Vec3>&,
+                                SimTK::Vector& mobility_forces) const {
+  const SimTK::SimbodyMatterSubsystem& matter = world_.matter;
+  SimTK::Vector_<SimTK::SpatialVec> applied = world_.gravity->getBodyForces(state);
+  SimTK::Vector known_udot(state.getNU(), 0.0);
+
+  for (const RobotInstance& robot : world_.robots) {
+    if (robot.control.held && robot.tcp_mobod.isValid()) {
+      // The held object's weight, as if applied to the hand at the object's mass centre.
+      const ObjectInstance& object = world_.object(*robot.control.held);
+      const SimTK::MobilizedBody& body = matter.getMobilizedBody(object.mobod);
+      const SimTK::MobilizedBody& tcp = matter.getMobilizedBody(robot.tcp_mobod);
+      SimTK::Vec3 weight(0, 0, -body.getBodyMass(state) * world_.options.gravity);
+      SimTK::Vec3 arm = body.findMassCenterLocationInGround(state) - tcp.getBodyOriginLocation(state);
+      applied[robot.tcp_mobod] += SimTK::SpatialVec(arm % weight, weight);
+    }
+    if (robot.control.setpoint.qddot.size() == static_cast<long>(robot.arm_mobods.size()))
+      for (std::size_t i = 0; i < robot.arm_mobods.size(); ++i)
+        known_udot[matter.getMobilizedBody(robot.arm_mobods[i]).getFirstUIndex(state)] =
+            robot.control.setpoint.qddot[i];
+  }
+  SimTK::Vector residual;
+  matter.calcResidualForceIgnoringConstraints(state, SimTK::Vector(state.getNU(), 0.0), applied,
+                                              known_udot, residual);
+
+  for (const RobotInstance& robot : world_.robots) {
+    std::size_t n = robot.arm_mobods.size();
+    robot.last_torques.resize(static_cast<long>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const SimTK::MobilizedBody& body = matter.getMobilizedBody(robot.arm_mobods[i]);
+      int u = body.getFirstUIndex(state);
+      double q = body.getOneQ(state, 0), qdot = body.getOneU(state, 0);
+      double tau = residual[u] + robot.control.kp[i] * (robot.control.setpoint.q[i] - q) +
+                   robot.control.kd[i] * (robot.control.setpoint.qdot[i] - qdot);
+      tau = clamp(tau, robot.limits[i].max_effort);
+      robot.last_torques[i] = tau;
+      mobility_forces[u] += tau;
+    }
+    double width = robot.control.held ? robot.control.held_width : robot.control.gripper_command;
+    for (std::size_t i = 0; i < robot.finger_mobods.size(); ++i) {
+      const SimTK::MobilizedBody& body = matter.getMobilizedBody(robot.finger_mobods[i]);
+      const JointLimit& limit = robot.finger_limits[i];
+      int u = body.getFirstUIndex(state);
+      double target = std::clamp(width / 2, limit.lower, limit.upper);
+      double speed = clamp(kFingerPositionGain * (target - body.getOneQ(state, 0)), limit.max_velocity);
+      double force = residual[u] + kFingerVelocityGain * (speed - body.getOneU(state, 0));
+      mobility_forces[u] += clamp(force, limit.max_effort);
+    }
+  }
+}
+
+}  // namespace btgc::sim

@@ -1,0 +1,212 @@
+#include "runtime/sim/contact_force.h"
+
+#include <cmath>
+#include <limits>
+
+namespace btgc::sim {
+namespace {
+
+std::vector<SimTK::Vec3> boxCorners(const SimTK::Vec3& half) {
+  std::vector<SimTK::Vec3> corners;
+  SimTK::Vec3 h = half - SimTK::Vec3(kProbeInset);
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back((i & 1 ? 1 : -1) * h[0], (i & 2 ? 1 : -1) * h[1], (i & 4 ? 1 : -1) * h[2]);
+  return corners;
+}
+
+std::uint64_t anchorKey(const ContactPoint& p) {
+  return (std::uint64_t{p.probe_solid} << 40) | (std::uint64_t{p.target_solid} << 20) | p.probe;
+}
+
+// Is `p` (in the target solid's frame) within `tolerance` of the target's expanded volume?
+bool probeTarget(const ContactSolid& target, const SimTK::Vec3& p, double tolerance,
+                 SimTK::Vec3& normal, double& depth) {
+  switch (target.volume) {
+    case ContactSolid::Volume::Box: {
+      depth = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        double d = target.half_extents[a] + kProbeInset - std::abs(p[a]);
+        if (d < -tolerance) return false;
+        if (d < depth) {
+          depth = d;
+          normal = SimTK::Vec3(0);
+          normal[a] = p[a] >= 0 ? 1 : -1;
+        }
+      }
+      return true;
+    }
+    case ContactSolid::Volume::Sphere: {
+      double r = p.norm();
+      depth = target.half_extents[0] + kProbeInset - r;
+      if (depth < -tolerance) return false;
+      normal = r > 1e-12 ? p / r : SimTK::Vec3(0, 0, 1);
+      return true;
+    }
+    case ContactSolid::Volume::HalfSpace:
+      depth = target.half_extents[2] + kProbeInset - p[2];
+      normal = SimTK::Vec3(0, 0, 1);
+      return depth >= -tolerance;
+  }
+  return false;
+}
+
+}  // namespace
+
+ContactSolid boxSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod, const SimTK::Transform& X_BS,
+                      const SimTK::Vec3& half, bool is_static) {
+  ContactSolid s;
+  s.volume = ContactSolid::Volume::Box;
+  s.body = body;
+  s.mobod = mobod;
+  s.X_BS = X_BS;
+  s.half_extents = half;
+  s.probes = boxCorners(half);
+  s.bounding_radius = half.norm();
+  s.is_static = is_static;
+  return s;
+}
+
+ContactSolid sphereSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
+                         const SimTK::Transform& X_BS, double radius, bool is_static) {
+  ContactSolid s;
+  s.volume = ContactSolid::Volume::Sphere;
+  s.body = body;
+  s.mobod = mobod;
+  s.X_BS = X_BS;
+  s.half_extents = SimTK::Vec3(radius, 0, 0);
+  // 26 points: the axis, edge and corner directions of a cube, on the (inset) sphere.
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z) s.probes.push_back(SimTK::Vec3(x, y, z).normalize() * (radius - kProbeInset));
+  s.bounding_radius = radius;
+  s.is_static = is_static;
+  return s;
+}
+
+ContactSolid cylinderSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
+                           const SimTK::Transform& X_BS, double radius, double height,
+                           bool is_static) {
+  ContactSolid s = boxSolid(body, mobod, X_BS, SimTK::Vec3(radius, radius, height / 2), is_static);
+  s.probes.clear();
+  double r = radius - kProbeInset, hz = height / 2 - kProbeInset;
+  for (int i = 0; i < 8; ++i) {
+    double a = i * SimTK::Pi / 4;
+    s.probes.emplace_back(r * std::cos(a), r * std::sin(a), -hz);
+    s.probes.emplace_back(r * std::cos(a), r * std::sin(a), hz);
+  }
+  return s;
+}
+
+ContactSolid floorSolid(double height) {
+  ContactSolid s;
+  s.volume = ContactSolid::Volume::HalfSpace;
+  s.body = kFloor;
+  s.mobod = SimTK::GroundIndex;
+  s.half_extents = SimTK::Vec3(0, 0, height);
+  s.bounding_radius = std::numeric_limits<double>::infinity();
+  s.is_static = true;
+  return s;
+}
+
+std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& solids,
+                                            const SimTK::SimbodyMatterSubsystem& matter,
+                                            const SimTK::State& state, double tolerance) {
+  std::vector<ContactPoint> points;
+  std::vector<SimTK::Transform> X_GS(solids.size());
+  for (std::size_t i = 0; i < solids.size(); ++i)
+    X_GS[i] = matter.getMobilizedBody(solids[i].mobod).getBodyTransform(state) * solids[i].X_BS;
+
+  for (std::uint32_t i = 0; i < solids.size(); ++i) {
+    const ContactSolid& probe = solids[i];
+    if (probe.probes.empty()) continue;
+    for (std::uint32_t j = 0; j < solids.size(); ++j) {
+      const ContactSolid& target = solids[j];
+      if (i == j || (probe.is_static && target.is_static) || probe.mobod == target.mobod) continue;
+      if (target.volume != ContactSolid::Volume::HalfSpace) {
+        double reach = probe.bounding_radius + target.bounding_radius + kProbeInset + tolerance;
+        if ((X_GS[i].p() - X_GS[j].p()).normSqr() > reach * reach) continue;
+      }
+      SimTK::Transform X_TP = ~X_GS[j] * X_GS[i];
+      for (std::uint32_t k = 0; k < probe.probes.size(); ++k) {
+        SimTK::Vec3 normal;
+        double depth = 0;
+        if (!probeTarget(target, X_TP * probe.probes[k], tolerance, normal, depth)) continue;
+        ContactPoint c;
+        c.probe_solid = i;
+        c.target_solid = j;
+        c.probe = k;
+        c.point = X_GS[i] * probe.probes[k];
+        c.normal = SimTK::UnitVec3(X_GS[j].R() * normal);
+        c.depth = depth;
+        points.push_back(c);
+      }
+    }
+  }
+  return points;
+}
+
+void ContactForce::realizeTopology(SimTK::State& state) const {
+  anchors_index_ = state.allocateAutoUpdateDiscreteVariable(
+      forces_.getMySubsystemIndex(), SimTK::Stage::Dynamics, new SimTK::Value<Anchors>(),
+      SimTK::Stage::Velocity);
+}
+
+void ContactForce::clearAnchors(SimTK::State& state) const {
+  SimTK::Value<Anchors>::updDowncast(
+      state.updDiscreteVariable(forces_.getMySubsystemIndex(), anchors_index_))
+      .upd()
+      .clear();
+}
+
+void ContactForce::calcForce(const SimTK::State& state,
+                             SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+  const SimTK::SubsystemIndex subsystem = forces_.getMySubsystemIndex();
+  const Anchors& anchors =
+      SimTK::Value<Anchors>::downcast(state.getDiscreteVariable(subsystem, anchors_index_)).get();
+  Anchors& next = SimTK::Value<Anchors>::updDowncast(
+                      state.updDiscreteVarUpdateValue(subsystem, anchors_index_))
+                      .upd();
+  next.clear();
+
+  const ContactParameters& p = parameters_;
+  for (const ContactPoint& c : findContactPoints(solids_, matter_, state, 0)) {
+    if (c.depth <= 0) continue;
+    const ContactSolid& probe = solids_[c.probe_solid];
+    const ContactSolid& target = solids_[c.target_solid];
+    const SimTK::MobilizedBody& body_p = matter_.getMobilizedBody(probe.mobod);
+    const SimTK::MobilizedBody& body_t = matter_.getMobilizedBody(target.mobod);
+    const SimTK::Transform& X_GP = body_p.getBodyTransform(state);
+    const SimTK::Transform& X_GT = body_t.getBodyTransform(state);
+    SimTK::Vec3 station_p = ~X_GP * c.point, station_t = ~X_GT * c.point;
+    SimTK::Vec3 v_rel = body_p.findStationVelocityInGround(state, station_p) -
+                        body_t.findStationVelocityInGround(state, station_t);
+    const SimTK::Vec3 n = c.normal;
+    double vn = ~v_rel * n;  // > 0: separating
+    double fn = p.stiffness * c.depth * (1 - p.dissipation * vn);
+    if (fn <= 0) continue;
+
+    // Stiction anchor: where this point first touched, fixed in the target body.
+    std::uint64_t key = anchorKey(c);
+    auto found = anchors.find(key);
+    SimTK::Vec3 anchor = found != anchors.end() ? X_GT * found->second : c.point;
+    SimTK::Vec3 d = c.point - anchor;
+    d -= (~d * n) * n;
+    SimTK::Vec3 vt = v_rel - vn * n;
+    SimTK::Vec3 ft = -p.stiffness * d - p.tangential_damping * vt;
+    double cap = p.friction * fn, magnitude = ft.norm();
+    if (magnitude > cap) {
+      ft *= cap / magnitude;
+      anchor = c.point + ft / p.stiffness;  // the anchor slides along with the point
+    }
+    next[key] = ~X_GT * anchor;
+
+    SimTK::Vec3 f = fn * n + ft;
+    body_p.applyForceToBodyPoint(state, station_p, f, body_forces);
+    body_t.applyForceToBodyPoint(state, station_t, -f, body_forces);
+  }
+  state.markDiscreteVarUpdateValueRealized(subsystem, anchors_index_);
+}
+
+}  // namespace btgc::sim

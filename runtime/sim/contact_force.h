@@ -1,0 +1,70 @@
+// Private to runtime/sim: contact between boxes, spheres and the floor, written as a Simbody
+// Force::Custom because Simbody 3.7 silently ignores brick-brick contact (docs/decisions/006).
+//
+// Each solid's probe points (box corners, inset by kProbeInset) are tested against the other
+// solids' volumes (expanded by the same amount, so a resting box sits at its true height).
+// Normal force: Hunt–Crossley, f = k·x·(1 + c·ẋ). Friction: an elastic stiction anchor per
+// contact point (tangential spring k_t = k, damper), capped at μ·f; the anchors live in an
+// auto-update discrete variable that Simbody commits once per accepted step.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "runtime/sim/world_impl.h"
+
+namespace btgc::sim {
+
+inline constexpr double kProbeInset = 1e-3;  // m
+
+// The solids that stand for scene shapes. `half` are half extents (box), radius (sphere).
+ContactSolid boxSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod, const SimTK::Transform& X_BS,
+                      const SimTK::Vec3& half, bool is_static);
+ContactSolid sphereSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
+                         const SimTK::Transform& X_BS, double radius, bool is_static);
+// A cylinder (axis along z) probes with 8 points on each rim and is probed as its bounding box.
+ContactSolid cylinderSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
+                           const SimTK::Transform& X_BS, double radius, double height,
+                           bool is_static);
+ContactSolid floorSolid(double height);
+
+// Probe points within `tolerance` of touching (depth > -tolerance), for the force (tolerance 0)
+// and for the senses.
+std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& solids,
+                                            const SimTK::SimbodyMatterSubsystem& matter,
+                                            const SimTK::State& state, double tolerance);
+
+struct ContactParameters {
+  double stiffness = 2e4;            // N/m per point
+  double dissipation = 30;           // s/m
+  double friction = 0.6;
+  double tangential_damping = 20;    // N·s/m per point
+};
+
+class ContactForce : public SimTK::Force::Custom::Implementation {
+ public:
+  using Anchors = std::map<std::uint64_t, SimTK::Vec3>;  // key -> anchor in the target's frame
+
+  ContactForce(const std::vector<ContactSolid>& solids, const SimTK::SimbodyMatterSubsystem& matter,
+               const SimTK::GeneralForceSubsystem& forces, const ContactParameters& parameters)
+      : solids_(solids), matter_(matter), forces_(forces), parameters_(parameters) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void realizeTopology(SimTK::State& state) const override;
+
+  // Forgets all stiction anchors (after a teleport).
+  void clearAnchors(SimTK::State& state) const;
+
+ private:
+  const std::vector<ContactSolid>& solids_;
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const SimTK::GeneralForceSubsystem& forces_;
+  ContactParameters parameters_;
+  mutable SimTK::DiscreteVariableIndex anchors_index_;
+};
+
+}  // namespace btgc::sim

@@ -1,0 +1,38 @@
+// Test helpers: scenes built in code (no .btg front end needed) and worlds built from them.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "runtime/sim/world.h"
+
+namespace btgc::sim::testing {
+
+std::string pandaUrdfPath();
+
+// A domain that only interns names, and a scene under construction.
+struct SceneBuilder {
+  model::Domain domain;
+  model::Scene scene;
+
+  BodyIndex robot(const std::string& name, const model::Vec3& at, double yaw = 0);
+  BodyIndex box(const std::string& name, model::BodyRole role, const model::Vec3& size,
+                const model::Vec3& at, double mass = 0, double yaw = 0);
+  BodyIndex fixtureBox(const std::string& name, const model::Vec3& size, const model::Vec3& at) {
+    return box(name, model::BodyRole::Fixture, size, at);
+  }
+  BodyIndex block(const std::string& name, const model::Vec3& at, double mass = 0.1,
+                  double edge = 0.04) {
+    return box(name, model::BodyRole::Object, {edge, edge, edge}, at, mass);
+  }
+  // The blocks.btg table: a 1.0 x 1.2 x 0.04 m slab whose top is at z = 0.
+  BodyIndex table() { return fixtureBox("table", {1.0, 1.2, 0.04}, {0.5, 0, -0.02}); }
+};
+
+// Loads the scene's robots and builds the world; fails the test (CHECK) on diagnostics.
+std::unique_ptr<World> buildWorld(const SceneBuilder& builder, const WorldOptions& options = {});
+
+// A Panda posture with the hand pointing down in front of the robot.
+Eigen::VectorXd readyPose();
+
+}  // namespace btgc::sim::testing

@@ -1,0 +1,141 @@
+// Private to runtime/sim: the Simbody side of a World. Included only by runtime/sim .cpp files.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "runtime/sim/world.h"
+
+namespace btgc::sim {
+
+// A solid that takes part in contact: an object's box (or the box/sphere standing in for its
+// shape), a fixture's box, or the floor. Probe points (box corners, inset) are tested against
+// the target volumes of the other solids.
+struct ContactSolid {
+  enum class Volume { Box, Sphere, HalfSpace } volume = Volume::Box;
+  BodyIndex body = kFloor;                   // scene body, or kFloor
+  SimTK::MobilizedBodyIndex mobod;           // Ground for fixtures and the floor
+  SimTK::Transform X_BS;                     // the solid's frame in the mobilized body's frame
+  SimTK::Vec3 half_extents{0};               // Box; Sphere: radius in [0]; HalfSpace: height in [2]
+  std::vector<SimTK::Vec3> probes;           // in the solid's frame
+  double bounding_radius = 0;                // about the solid's origin; HalfSpace: infinite
+  bool is_static = true;
+};
+
+// One probe point inside another solid's target volume.
+struct ContactPoint {
+  std::uint32_t probe_solid = 0, target_solid = 0, probe = 0;  // indices
+  SimTK::Vec3 point;     // the probe point, ground frame
+  SimTK::UnitVec3 normal;  // out of the target, ground frame
+  double depth = 0;      // penetration along -normal (negative: a gap)
+};
+
+// What changes between steps besides the Simbody State: commands and the grasp state.
+struct RobotControl {
+  JointSetpoint setpoint;        // read by the controller force
+  Eigen::VectorXd kp, kd;        // gains; kd from the mass matrix at the last setpoint
+  double gripper_command = 0;    // commanded opening width
+  double widest_since_close = 0; // measured opening when the current close command began
+  std::optional<BodyIndex> held;
+  std::size_t held_weld = 0;     // into World::Impl::welds, when held
+  double held_width = 0;         // the held object's width between the fingers
+};
+
+struct RobotInstance {
+  BodyIndex body = 0;
+  std::shared_ptr<const RobotModel> model;
+  std::map<std::string, SimTK::MobilizedBodyIndex> link_mobods;
+  std::vector<SimTK::MobilizedBodyIndex> arm_mobods;     // one per arm joint (1 dof each)
+  std::vector<SimTK::MobilizedBodyIndex> finger_mobods;  // one per gripper joint
+  std::vector<std::string> joint_names;
+  std::vector<JointLimit> limits;
+  std::vector<JointLimit> finger_limits;
+  SimTK::MobilizedBodyIndex tcp_mobod;                   // invalid when the robot has no TCP
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+
+  RobotControl control;  // commands and grasp state: what a snapshot saves besides the State
+  mutable Eigen::VectorXd last_torques;  // written by the controller, for tests and traces
+};
+
+struct GraspWeld {
+  std::size_t robot = 0;        // into Impl::robots
+  BodyIndex object = 0;
+  double yaw = 0;               // hand-relative yaw of this variant
+  SimTK::ConstraintIndex constraint;
+};
+
+struct ObjectInstance {
+  SimTK::MobilizedBodyIndex mobod;
+  SimTK::Vec3 grasp_point{0};
+};
+
+struct World::Impl {
+  WorldOptions options;
+  std::vector<model::SceneBody> bodies;   // copies of the scene's bodies
+  std::vector<std::string> names;
+  double floor_height = 0;
+  Symbol keypoint_grasp;                  // the `grasp` keypoint's name, if interned
+
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  std::unique_ptr<SimTK::Force::Gravity> gravity;
+
+  std::vector<RobotInstance> robots;
+  std::vector<std::optional<std::size_t>> robot_of_body;  // scene body -> robots index
+  std::map<BodyIndex, ObjectInstance> objects;
+  std::vector<GraspWeld> welds;
+  std::vector<ContactSolid> solids;
+
+  std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator;
+  const class ContactForce* contact = nullptr;  // owned by the force subsystem
+
+  const SimTK::State& state() const { return integrator->getState(); }
+  // Replaces the integrator's state (after a teleport or a weld change) and restarts it.
+  void reinitialize(SimTK::State& state);
+
+  RobotInstance& robot(BodyIndex body);
+  const RobotInstance& robot(BodyIndex body) const;
+  const ObjectInstance& object(BodyIndex body) const;
+  ObjectInstance& object(BodyIndex body);
+
+  std::size_t robotIndex(BodyIndex body) const;
+
+  // grasp.cpp
+  void updateGrasps();  // engages and releases assisted grasps between steps
+  // Moves the object onto the weld frame nearest to its pose (or to `yaw`) and enables the weld,
+  // in `state`. False when no weld variant is within the snapping tolerance.
+  bool weldInState(SimTK::State& state, std::size_t robot, BodyIndex object,
+                   std::optional<double> yaw);
+  void unweldInState(SimTK::State& state, std::size_t robot);
+  double widthBetweenFingers(const SimTK::State& state, std::size_t robot, BodyIndex object) const;
+  // Places a held object exactly on its weld frame (after the arm was teleported).
+  void followHand(SimTK::State& state, std::size_t robot) const;
+};
+
+// world_build.cpp
+bool addRobot(World::Impl& world, BodyIndex index, const model::SceneBody& body,
+              std::shared_ptr<const RobotModel> model, DiagnosticSink& diags);
+bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body,
+               const std::string& name, DiagnosticSink& diags);
+bool addFixture(World::Impl& world, BodyIndex index, const model::SceneBody& body,
+                const std::string& name, DiagnosticSink& diags);
+SimTK::Transform scenePose(const model::Pose& pose);
+// The weld variants of one (robot, object) pair: the object's grasp frame (its z against the
+// approach axis) at the TCP, at kGraspYawVariants yaws about the approach axis.
+inline constexpr int kGraspYawVariants = 24;
+SimTK::Transform graspFrameOnObject(const ObjectInstance& object);
+SimTK::Transform graspFrameOnHand(double yaw);
+
+// Conversions between Simbody and Eigen.
+inline Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+inline SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+Eigen::Isometry3d toEigen(const SimTK::Transform& X);
+SimTK::Transform toSimTK(const Eigen::Isometry3d& X);
+
+}  // namespace btgc::sim
