@@ -2,15 +2,32 @@ find_package(Eigen3 REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)
 
 # Kinematics, IK and trajectories: pure Eigen + urdfdom, no simulation.
-add_library(btgc_arm_kinematics STATIC kinematic_chain.cpp ik.cpp trajectory.cpp
-                                       motion_planner.cpp)
+add_library(btgc_arm_kinematics STATIC
+  kinematic_chain.cpp ik.cpp trajectory.cpp motion_planner.cpp)
 target_include_directories(btgc_arm_kinematics PUBLIC ${BTGC_SOURCE_ROOT})
 target_link_libraries(btgc_arm_kinematics PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
 
-add_executable(btgc_arm_test kinematic_chain_test.cpp ik_test.cpp trajectory_test.cpp
-                             motion_planner_test.cpp
-                             test_robots.cpp test_main.cpp)
-target_link_libraries(btgc_arm_test PRIVATE btgc_arm_kinematics urdfdom::urdfdom_model
+set(arm_tests kinematic_chain_test.cpp ik_test.cpp trajectory_test.cpp motion_planner_test.cpp)
+set(arm_test_libs btgc_arm_kinematics)
+
+# The primitives and the policy runner act on the simulated world.
+if(TARGET btgc_sim)
+  add_library(btgc_arm STATIC
+    arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp policy_runner.cpp)
+  target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
+  # Scenes are built in code with the simulation's own test helper.
+  list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp
+                        ${BTGC_SOURCE_ROOT}/runtime/sim/test_scenes.cpp)
+  list(APPEND arm_test_libs btgc_arm)
+  # The end-to-end policy tests read the std templates and scenes through the checker.
+  if(TARGET btgc_check)
+    list(APPEND arm_tests policy_runner_test.cpp)
+    list(APPEND arm_test_libs btgc_check)
+  endif()
+endif()
+
+add_executable(btgc_arm_test test_main.cpp test_robots.cpp ${arm_tests})
+target_link_libraries(btgc_arm_test PRIVATE ${arm_test_libs} urdfdom::urdfdom_model
                                             doctest::doctest)
 target_compile_definitions(btgc_arm_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
-doctest_discover_tests(btgc_arm_test)
+doctest_discover_tests(btgc_arm_test TEST_PREFIX "arm: ")

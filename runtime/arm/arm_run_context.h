@@ -1,0 +1,53 @@
+// The per-run state the primitives share: which world they act on, the tuning they use, and each
+// robot's kinematic chain (built from its URDF on first use and checked against the world's
+// joint order). Everything mutable about a run lives here or in its steps; the policy templates,
+// the chains' robot models and the registry are immutable and shared.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "runtime/arm/motion_planner.h"
+#include "runtime/sim/world.h"
+
+namespace btgc::arm {
+
+struct ArmOptions {
+  MotionOptions motion;
+  double control_period = 0.005;       // s between setpoint updates (200 Hz)
+  double settle_time = 1.0;            // s a hand motion may take after its trajectory ends
+  double position_tolerance = 0.005;   // m: a hand motion has arrived when this close ...
+  double orientation_tolerance = 0.05; // rad (~3°) ... and this well aligned ...
+  double arrival_speed = 0.05;         // rad/s ... and every joint slower than this
+  double blocked_joint_error = 0.2;    // rad of tracking error that means the arm is blocked
+  double gripper_timeout = 2.0;        // s for open/close to finish
+  double gripper_stall_time = 0.15;    // s without finger motion that ends open/close
+};
+
+// One robot's kinematics in the world: the chain from its URDF root to its TCP, and where the
+// root sits in the world.
+struct Arm {
+  sim::BodyIndex robot = 0;
+  KinematicChain chain;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+
+  Eigen::Isometry3d toBase(const Eigen::Isometry3d& world_pose) const {
+    return base.inverse() * world_pose;
+  }
+};
+
+class ArmRunContext {
+ public:
+  explicit ArmRunContext(const ArmOptions& options = {}) : options_(options) {}
+  const ArmOptions& options() const { return options_; }
+  // The arm of `robot`; nullptr and *error when the body is not a robot with a TCP whose chain
+  // matches the world's joints.
+  const Arm* arm(const sim::World& world, sim::BodyIndex robot, std::string* error);
+
+ private:
+  ArmOptions options_;
+  std::map<sim::BodyIndex, std::unique_ptr<Arm>> arms_;
+};
+
+}  // namespace btgc::arm

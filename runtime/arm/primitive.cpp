@@ -1,0 +1,156 @@
+#include "runtime/arm/primitive.h"
+
+#include <utility>
+
+#include "runtime/arm/keypoints.h"
+#include "runtime/arm/motion_primitives.h"
+
+namespace btgc::arm {
+
+const char* stepStatusName(StepStatus status) {
+  switch (status) {
+    case StepStatus::Running: return "RUNNING";
+    case StepStatus::Success: return "SUCCESS";
+    case StepStatus::Failure: return "FAILURE";
+  }
+  return "?";
+}
+
+const char* valueKindName(Value::Kind kind) {
+  switch (kind) {
+    case Value::Kind::Number: return "number";
+    case Value::Kind::Point: return "point";
+    case Value::Kind::Body: return "object";
+    case Value::Kind::Text: return "text";
+  }
+  return "?";
+}
+
+Value Value::ofNumber(double v) {
+  Value x;
+  x.kind = Kind::Number;
+  x.number = v;
+  return x;
+}
+Value Value::ofPoint(const Eigen::Vector3d& p) {
+  Value x;
+  x.kind = Kind::Point;
+  x.point = p;
+  return x;
+}
+Value Value::ofBody(sim::BodyIndex b) {
+  Value x;
+  x.kind = Kind::Body;
+  x.body = b;
+  return x;
+}
+Value Value::ofText(std::string t) {
+  Value x;
+  x.kind = Kind::Text;
+  x.text = std::move(t);
+  return x;
+}
+
+StepStatus PrimitiveStep::finish(StepStatus status, std::string reason) {
+  outcome_.status = status;
+  outcome_.reason = std::move(reason);
+  return status;
+}
+
+void PrimitiveRegistry::add(const std::string& name, PrimitiveDefinition definition) {
+  definitions_[name] = std::move(definition);
+}
+
+const PrimitiveDefinition* PrimitiveRegistry::find(const std::string& name) const {
+  auto it = definitions_.find(name);
+  return it == definitions_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> PrimitiveRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& entry : definitions_) out.push_back(entry.first);
+  return out;
+}
+
+namespace {
+
+// Checks that `args` has the kinds `expected`; otherwise a sentence in *error.
+bool expect(const char* primitive, const std::vector<Value>& args,
+            std::initializer_list<Value::Kind> expected, std::string* error) {
+  bool ok = args.size() == expected.size();
+  std::size_t i = 0;
+  for (Value::Kind kind : expected) {
+    if (ok && args[i].kind != kind) ok = false;
+    ++i;
+  }
+  if (ok) return true;
+  std::string want;
+  for (Value::Kind kind : expected) want += std::string(want.empty() ? "" : ", ") + valueKindName(kind);
+  std::string got;
+  for (const Value& v : args) got += std::string(got.empty() ? "" : ", ") + valueKindName(v.kind);
+  *error = std::string(primitive) + " takes (" + want + ") but got (" + got + ")";
+  return false;
+}
+
+using K = Value::Kind;
+
+}  // namespace
+
+void registerStandardPrimitives(PrimitiveRegistry& registry) {
+  registry.add("open", {[](const std::vector<Value>& a, std::string* e) {
+                          return expect("open", a, {K::Body}, e) ? makeOpen(a[0].body) : nullptr;
+                        },
+                        {}});
+  registry.add("close", {[](const std::vector<Value>& a, std::string* e) {
+                           return expect("close", a, {K::Body}, e) ? makeClose(a[0].body)
+                                                                   : nullptr;
+                         },
+                         {}});
+  registry.add("reach", {[](const std::vector<Value>& a, std::string* e) {
+                           return expect("reach", a, {K::Body, K::Point, K::Number}, e)
+                                      ? makeReach(a[0].body, a[1].point, a[2].number)
+                                      : nullptr;
+                         },
+                         {}});
+  registry.add("lift", {[](const std::vector<Value>& a, std::string* e) {
+                          return expect("lift", a, {K::Body, K::Number}, e)
+                                     ? makeLift(a[0].body, a[1].number)
+                                     : nullptr;
+                        },
+                        {}});
+  registry.add("retreat", {[](const std::vector<Value>& a, std::string* e) {
+                             return expect("retreat", a, {K::Body, K::Number}, e)
+                                        ? makeRetreat(a[0].body, a[1].number)
+                                        : nullptr;
+                           },
+                           {}});
+  registry.add("wait", {[](const std::vector<Value>& a, std::string* e) {
+                          return expect("wait", a, {K::Number}, e) ? makeWait(a[0].number)
+                                                                   : nullptr;
+                        },
+                        {}});
+  registry.add("above", {{}, [](const std::vector<Value>& a, const EvaluationContext&,
+                                std::string* e) -> std::optional<Value> {
+                           if (!expect("above", a, {K::Point, K::Number}, e)) return std::nullopt;
+                           return Value::ofPoint(above(a[0].point, a[1].number));
+                         }});
+  registry.add("place_point", {{}, [](const std::vector<Value>& a, const EvaluationContext& c,
+                                      std::string* e) -> std::optional<Value> {
+                                 if (!expect("place_point", a, {K::Body, K::Body}, e))
+                                   return std::nullopt;
+                                 auto p = placePoint(c, a[0].body, a[1].body, e);
+                                 if (!p) return std::nullopt;
+                                 return Value::ofPoint(*p);
+                               }});
+}
+
+const PrimitiveRegistry& standardPrimitives() {
+  static const PrimitiveRegistry registry = [] {
+    PrimitiveRegistry r;
+    registerStandardPrimitives(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace btgc::arm
