@@ -17,18 +17,21 @@ const char* valueKindName(ValueKind kind) {
   return "?";
 }
 
+const char* siUnit(ValueKind kind) {
+  switch (kind) {
+    case ValueKind::Length: return "m";
+    case ValueKind::Angle: return "rad";
+    case ValueKind::Mass: return "kg";
+    case ValueKind::Duration: return "s";
+    default: return "";
+  }
+}
+
 std::string formatQuantity(double si_value, ValueKind kind) {
   char buffer[32];
   // %g with 6 significant digits: stable across platforms and short enough for messages.
   std::snprintf(buffer, sizeof buffer, "%g", si_value == 0 ? 0.0 : si_value);
-  std::string text = buffer;
-  switch (kind) {
-    case ValueKind::Length: return text + "m";
-    case ValueKind::Angle: return text + "rad";
-    case ValueKind::Mass: return text + "kg";
-    case ValueKind::Duration: return text + "s";
-    default: return text;
-  }
+  return buffer + std::string(siUnit(kind));
 }
 
 std::optional<ObjectIndex> TaskSet::findObject(Symbol name) const {

@@ -42,6 +42,7 @@ struct Type {
 // Quantities are stored in SI units: m, rad, kg, s.
 enum class ValueKind : std::uint8_t { Scalar, Length, Angle, Mass, Duration, Point, String };
 const char* valueKindName(ValueKind kind);  // "length"
+const char* siUnit(ValueKind kind);         // "m", "rad", "kg", "s"; "" for other kinds
 // "0.1m", "1.5708rad", "0.1kg", "2s", "3": a value in SI with its unit (dumps, messages).
 std::string formatQuantity(double si_value, ValueKind kind);
 
