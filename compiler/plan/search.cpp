@@ -1,0 +1,353 @@
+#include "compiler/plan/search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <queue>
+
+#include "compiler/plan/subsumption_index.h"
+
+namespace btgc::plan {
+
+const char* searchModeName(SearchMode mode) {
+  switch (mode) {
+    case SearchMode::Ucs: return "ucs";
+    case SearchMode::AStar: return "astar";
+    case SearchMode::Greedy: return "greedy";
+    case SearchMode::Weighted: return "weighted";
+  }
+  return "?";
+}
+
+bool parseSearchMode(const std::string& text, SearchMode& mode) {
+  for (SearchMode m : {SearchMode::Ucs, SearchMode::AStar, SearchMode::Greedy, SearchMode::Weighted})
+    if (text == searchModeName(m)) {
+      mode = m;
+      return true;
+    }
+  return false;
+}
+
+std::vector<FactId> SearchResult::facts(std::uint32_t node) const {
+  std::vector<FactId> out;
+  bits::forEach(condition(node), words, [&](FactId f) { out.push_back(f); });
+  return out;
+}
+
+RegressionPlanner::RegressionPlanner(const SymbolicTask& task, const TaskAnalysis& analysis)
+    : task_(task), analysis_(analysis), words_(analysis.words) {
+  const std::size_t a_count = task.actions.size();
+  achievers_.resize(task.numFacts());
+  pre_bits_.assign(a_count * words_, 0);
+  add_bits_.assign(a_count * words_, 0);
+  del_bits_.assign(a_count * words_, 0);
+  for (GroundActionId a = 0; a < a_count; ++a) {
+    const GroundAction& action = task.actions[a];
+    for (FactId f : action.pre) bits::set(&pre_bits_[a * words_], f);
+    for (FactId f : action.add) bits::set(&add_bits_[a * words_], f);
+    for (FactId f : action.del) bits::set(&del_bits_[a * words_], f);
+    if (!analysis.action_reachable[a]) continue;  // can never run: useless in regression
+    for (FactId f : action.add) achievers_[f].push_back(a);
+  }
+  init_bits_.assign(words_, 0);
+  for (FactId f : task.init) bits::set(init_bits_.data(), f);
+}
+
+// One search: the per-run state (Drake's Context) around the shared, immutable planner tables.
+class RegressionSearch {
+ public:
+  RegressionSearch(const RegressionPlanner& planner, const SearchOptions& options)
+      : p_(planner), options_(options), w_(planner.words_) {
+    result_.words = w_;
+    seen_stamp_.assign(planner.task_.actions.size(), 0);
+    scratch_.assign(w_, 0);
+  }
+
+  SearchResult run(const Goal& goal);
+
+ private:
+  struct OpenEntry {
+    double f, tie;
+    std::uint32_t node;
+    bool operator>(const OpenEntry& o) const {
+      if (f != o.f) return f > o.f;
+      if (tie != o.tie) return tie > o.tie;
+      return node > o.node;
+    }
+  };
+
+  std::uint32_t addNode(const Word* condition, double g, std::uint32_t parent,
+                        GroundActionId action, SearchNode::Status status);
+  const Word* cond(std::uint32_t node) const { return &result_.conditions[node * w_]; }
+  double heuristic(const Word* condition) const;
+  void push(std::uint32_t node);
+  void expand(std::uint32_t node);
+  // Hash set of generated conditions -> their latest node.
+  std::uint32_t* findSlot(const Word* condition);
+  void growTable();
+  void noteFrontier(const Word* condition, double g, std::uint32_t parent, GroundActionId action,
+                    std::uint32_t node);
+  bool optimal() const {
+    return options_.mode == SearchMode::Ucs || options_.mode == SearchMode::AStar;
+  }
+  std::size_t bytesInUse() const;
+  void finishWithSolution(std::uint32_t node);
+
+  const RegressionPlanner& p_;
+  const SearchOptions& options_;
+  const std::size_t w_;
+  SearchResult result_;
+  SubsumptionIndex explored_;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open_;
+  std::vector<std::uint32_t> table_;  // open addressing; kNone = empty slot
+  std::size_t table_used_ = 0;
+  std::vector<std::uint32_t> seen_stamp_;  // per action: the expansion that last considered it
+  std::uint32_t stamp_ = 0;
+  std::vector<Word> scratch_;
+  std::vector<FactId> facts_scratch_;
+  // Best solution found at generation time (the optimal orders confirm it at pop time).
+  std::uint32_t incumbent_ = model::kNone;
+  struct Closest {
+    std::size_t unmet;
+    double h;  // h_add from the initial state
+    double g;
+    std::uint32_t node;
+  };
+  std::vector<Closest> closest_;
+};
+
+std::uint32_t RegressionSearch::addNode(const Word* condition, double g, std::uint32_t parent,
+                                        GroundActionId action, SearchNode::Status status) {
+  auto id = static_cast<std::uint32_t>(result_.nodes.size());
+  result_.nodes.push_back(SearchNode{g, parent, action, status});
+  result_.conditions.insert(result_.conditions.end(), condition, condition + w_);
+  return id;
+}
+
+double RegressionSearch::heuristic(const Word* condition) const {
+  const TaskAnalysis& a = p_.analysis_;
+  double h = 0;
+  switch (options_.mode) {
+    case SearchMode::Ucs: return 0;
+    case SearchMode::AStar:
+      bits::forEach(condition, w_, [&](FactId f) { h = std::max(h, a.h_max[f]); });
+      return h;
+    case SearchMode::Greedy:
+    case SearchMode::Weighted:
+      bits::forEach(condition, w_, [&](FactId f) { h += a.h_add[f]; });
+      return h;
+  }
+  return 0;
+}
+
+void RegressionSearch::push(std::uint32_t node) {
+  const SearchNode& n = result_.nodes[node];
+  double h = heuristic(cond(node));
+  double f = 0, tie = 0;
+  switch (options_.mode) {
+    case SearchMode::Ucs: f = n.g; break;
+    case SearchMode::AStar: f = n.g + h; tie = h; break;
+    case SearchMode::Greedy: f = h; tie = n.g; break;
+    case SearchMode::Weighted: f = n.g + options_.weight * h; tie = h; break;
+  }
+  open_.push({f, tie, node});
+}
+
+std::uint32_t* RegressionSearch::findSlot(const Word* condition) {
+  std::size_t mask = table_.size() - 1;
+  std::size_t i = bits::hash(condition, w_) & mask;
+  while (true) {
+    std::uint32_t& slot = table_[i];
+    if (slot == model::kNone || bits::equal(cond(slot), condition, w_)) return &slot;
+    i = (i + 1) & mask;
+  }
+}
+
+void RegressionSearch::growTable() {
+  std::vector<std::uint32_t> old = std::move(table_);
+  table_.assign(std::max<std::size_t>(1024, old.size() * 2), model::kNone);
+  for (std::uint32_t node : old)
+    if (node != model::kNone) *findSlot(cond(node)) = node;
+}
+
+void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32_t parent,
+                                    GroundActionId action, std::uint32_t node) {
+  // Closest = fewest facts the initial state lacks, then the smallest relaxed distance from the
+  // initial state (h_add), then the smallest cost to the goal.
+  if (options_.closest_kept == 0) return;
+  Closest candidate{bits::countMinus(condition, p_.init_bits_.data(), w_), 0, g, node};
+  bool full = closest_.size() == options_.closest_kept;
+  if (full && candidate.unmet > closest_.back().unmet) return;
+  bits::forEach(condition, w_, [&](FactId f) { candidate.h += p_.analysis_.h_add[f]; });
+  auto better = [](const Closest& a, const Closest& b) {
+    if (a.unmet != b.unmet) return a.unmet < b.unmet;
+    if (a.h != b.h) return a.h < b.h;
+    return a.g < b.g;
+  };
+  if (full && !better(candidate, closest_.back())) return;
+  if (candidate.node == model::kNone)  // a dead end worth keeping: store its condition
+    candidate.node = addNode(condition, g, parent, action, SearchNode::Status::DeadEnd);
+  closest_.insert(std::upper_bound(closest_.begin(), closest_.end(), candidate, better), candidate);
+  if (closest_.size() > options_.closest_kept) closest_.pop_back();
+}
+
+std::size_t RegressionSearch::bytesInUse() const {
+  return result_.conditions.capacity() * sizeof(Word) +
+         result_.nodes.capacity() * sizeof(SearchNode) + table_.capacity() * 4 +
+         open_.size() * sizeof(OpenEntry) + explored_.bytes() +
+         result_.expanded.capacity() * 4;
+}
+
+void RegressionSearch::expand(std::uint32_t node) {
+  const TaskAnalysis& analysis = p_.analysis_;
+  const SymbolicTask& task = p_.task_;
+  ++stamp_;
+  facts_scratch_.clear();
+  bits::forEach(cond(node), w_, [&](FactId f) { facts_scratch_.push_back(f); });
+  const double g = result_.nodes[node].g;
+  for (FactId fact : facts_scratch_) {
+    for (GroundActionId a : p_.achievers_[fact]) {
+      if (seen_stamp_[a] == stamp_) continue;
+      seen_stamp_[a] = stamp_;
+      const Word* c = cond(node);  // re-read: addNode may have moved the arena
+      const Word* del = &p_.del_bits_[a * w_];
+      if (bits::intersects(del, c, w_)) continue;
+      const Word* add = &p_.add_bits_[a * w_];
+      const Word* pre = &p_.pre_bits_[a * w_];
+      Word* child = scratch_.data();
+      for (std::size_t i = 0; i < w_; ++i) child[i] = (c[i] & ~add[i]) | pre[i];
+      // Only pairs involving a new precondition fact can be mutex: c itself was consistent.
+      bool unreachable = false, mutex = false;
+      for (FactId q : task.actions[a].pre) {
+        if (bits::test(c, q)) continue;
+        if (!analysis.reachable(q)) {
+          unreachable = true;
+          break;
+        }
+        if (!bits::isSubset(child, analysis.row(q), w_)) mutex = true;
+      }
+      const double child_g = g + task.actions[a].cost;
+      if (unreachable) {
+        ++result_.stats.pruned_unreachable;
+        noteFrontier(child, child_g, node, a, model::kNone);
+        continue;
+      }
+      if (mutex) {
+        ++result_.stats.pruned_mutex;
+        continue;
+      }
+      std::uint32_t* slot = findSlot(child);
+      if (*slot != model::kNone) {
+        SearchNode& old = result_.nodes[*slot];
+        if (!optimal() || old.g <= child_g) {
+          ++result_.stats.pruned_duplicate;
+          continue;
+        }
+        // A cheaper way to an open condition: the old node is superseded (skipped at pop).
+        old.status = SearchNode::Status::Superseded;
+      }
+      if (options_.subsumption &&
+          explored_.containsSubsetOf(child, optimal() ? child_g : SubsumptionIndex::kAnyCost)) {
+        ++result_.stats.pruned_subsumed;
+        continue;
+      }
+      bool fresh_slot = *slot == model::kNone;
+      std::uint32_t id = addNode(child, child_g, node, a, SearchNode::Status::Open);
+      *slot = id;  // the slot stays valid: the table does not grow until below
+      if (fresh_slot && ++table_used_ * 2 > table_.size()) growTable();
+      ++result_.stats.generated;
+      noteFrontier(cond(id), child_g, node, a, id);
+      if (bits::isSubset(cond(id), p_.init_bits_.data(), w_)) {
+        if (incumbent_ == model::kNone || child_g < result_.nodes[incumbent_].g) incumbent_ = id;
+        if (!optimal()) return;
+      }
+      push(id);
+    }
+  }
+}
+
+void RegressionSearch::finishWithSolution(std::uint32_t node) {
+  result_.outcome = SearchOutcome::Solved;
+  result_.solution = node;
+  result_.cost = result_.nodes[node].g;
+  for (std::uint32_t n = node; result_.nodes[n].parent != model::kNone; n = result_.nodes[n].parent)
+    result_.plan.push_back(result_.nodes[n].action);
+}
+
+SearchResult RegressionSearch::run(const Goal& goal) {
+  auto start = std::chrono::steady_clock::now();
+  std::vector<Word> root(w_, 0);
+  for (FactId f : goal.facts) bits::set(root.data(), f);
+  std::uint32_t root_id = addNode(root.data(), 0, model::kNone, model::kNone,
+                                  SearchNode::Status::Open);
+  growTable();
+  *findSlot(cond(root_id)) = root_id;
+  table_used_ = 1;
+  auto finish = [&]() {
+    for (const Closest& c : closest_) result_.closest.push_back(c.node);
+    result_.stats.peak_bytes = std::max(result_.stats.peak_bytes, bytesInUse());
+    result_.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(result_);
+  };
+
+  if (!goal.impossible.empty() || !p_.analysis_.consistent(cond(root_id))) {
+    result_.nodes[root_id].status = SearchNode::Status::DeadEnd;
+    noteFrontier(cond(root_id), 0, model::kNone, model::kNone, root_id);
+    result_.outcome = SearchOutcome::Unsolvable;
+    return finish();
+  }
+  if (bits::isSubset(cond(root_id), p_.init_bits_.data(), w_)) {
+    finishWithSolution(root_id);
+    return finish();
+  }
+  noteFrontier(cond(root_id), 0, model::kNone, model::kNone, root_id);
+  push(root_id);
+  while (!open_.empty()) {
+    OpenEntry top = open_.top();
+    if (incumbent_ != model::kNone &&
+        (!optimal() || top.f >= result_.nodes[incumbent_].g)) break;
+    open_.pop();
+    SearchNode& n = result_.nodes[top.node];
+    if (n.status != SearchNode::Status::Open) continue;
+    if (options_.subsumption &&
+        explored_.containsSubsetOf(cond(top.node),
+                                   optimal() ? n.g : SubsumptionIndex::kAnyCost)) {
+      n.status = SearchNode::Status::Superseded;
+      ++result_.stats.pruned_subsumed;
+      continue;
+    }
+    if (options_.max_expansions && result_.stats.expanded >= options_.max_expansions) {
+      result_.outcome = SearchOutcome::LimitReached;
+      result_.limit = "expansions (" + std::to_string(options_.max_expansions) + ")";
+      return finish();
+    }
+    if ((result_.stats.expanded & 1023) == 0) {
+      std::size_t bytes = bytesInUse();
+      result_.stats.peak_bytes = std::max(result_.stats.peak_bytes, bytes);
+      if (bytes > options_.max_bytes) {
+        result_.outcome = SearchOutcome::LimitReached;
+        result_.limit = "memory (" + std::to_string(options_.max_bytes >> 20) + " MiB)";
+        return finish();
+      }
+    }
+    n.status = SearchNode::Status::Expanded;
+    ++result_.stats.expanded;
+    result_.expanded.push_back(top.node);
+    if (options_.subsumption) explored_.insert(result_.facts(top.node), result_.nodes[top.node].g);
+    expand(top.node);
+    if (incumbent_ != model::kNone && !optimal()) break;
+  }
+  if (incumbent_ != model::kNone) {
+    finishWithSolution(incumbent_);
+  } else {
+    result_.outcome = SearchOutcome::Unsolvable;
+  }
+  return finish();
+}
+
+SearchResult RegressionPlanner::search(const Goal& goal, const SearchOptions& options) const {
+  RegressionSearch search(*this, options);
+  return search.run(goal);
+}
+
+}  // namespace btgc::plan

@@ -1,0 +1,50 @@
+#include "compiler/plan/subsumption_index.h"
+
+#include <algorithm>
+
+namespace btgc::plan {
+
+SubsumptionIndex::SubsumptionIndex() { nodes_.emplace_back(); }
+
+void SubsumptionIndex::insert(const std::vector<FactId>& facts, double g) {
+  std::uint32_t node = 0;
+  nodes_[0].min_g = std::min(nodes_[0].min_g, g);
+  for (FactId f : facts) {
+    std::uint32_t child = nodes_[node].first_child;
+    while (child != kNil && nodes_[child].fact != f) child = nodes_[child].next_sibling;
+    if (child == kNil) {
+      child = static_cast<std::uint32_t>(nodes_.size());
+      Node fresh;
+      fresh.fact = f;
+      fresh.next_sibling = nodes_[node].first_child;
+      nodes_.push_back(fresh);
+      nodes_[node].first_child = child;
+    }
+    node = child;
+    nodes_[node].min_g = std::min(nodes_[node].min_g, g);
+  }
+  if (!nodes_[node].ends) ++sets_;
+  nodes_[node].ends = true;
+  nodes_[node].end_g = std::min(nodes_[node].end_g, g);
+}
+
+bool SubsumptionIndex::containsSubsetOf(const Word* query, double bound) const {
+  if (sets_ == 0 || nodes_[0].min_g > bound) return false;
+  if (nodes_[0].ends && nodes_[0].end_g <= bound) return true;  // the empty set is stored
+  stack_.clear();
+  stack_.push_back(0);
+  while (!stack_.empty()) {
+    std::uint32_t node = stack_.back();
+    stack_.pop_back();
+    for (std::uint32_t child = nodes_[node].first_child; child != kNil;
+         child = nodes_[child].next_sibling) {
+      const Node& c = nodes_[child];
+      if (c.min_g > bound || !bits::test(query, c.fact)) continue;
+      if (c.ends && c.end_g <= bound) return true;
+      if (c.first_child != kNil) stack_.push_back(child);
+    }
+  }
+  return false;
+}
+
+}  // namespace btgc::plan
