@@ -102,6 +102,7 @@ std::optional<model::Vec3> constantPoint(CheckContext& ctx, const ast::Expr& exp
   model::Vec3 out{};
   bool ok = true;
   for (std::size_t i = 0; i < 3; ++i) {
+    if (!tuple->elements[i]) return std::nullopt;  // the parser reported it
     auto v = constantQuantity(ctx, *tuple->elements[i], ValueKind::Length, BareNumbers::Silent);
     if (v) out[i] = *v;
     else ok = false;
