@@ -16,6 +16,7 @@ target_link_libraries(btgc_sim
 add_executable(btgc_sim_test
   test_main.cpp xml_scan_test.cpp robot_model_test.cpp contact_force_test.cpp
   arm_controller_test.cpp grasp_test.cpp world_test.cpp test_scenes.cpp)
-target_link_libraries(btgc_sim_test PRIVATE btgc_sim urdfdom::urdfdom_model doctest::doctest)
+target_link_libraries(btgc_sim_test PRIVATE btgc_sim SimTKcommon SimTKmath SimTKsimbody
+                                            urdfdom::urdfdom_model doctest::doctest)
 target_compile_definitions(btgc_sim_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_sim_test TEST_PREFIX "sim: ")

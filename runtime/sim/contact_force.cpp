@@ -1,17 +1,30 @@
 #include "runtime/sim/contact_force.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace btgc::sim {
 namespace {
 
-std::vector<SimTK::Vec3> boxCorners(const SimTK::Vec3& half) {
-  std::vector<SimTK::Vec3> corners;
+// Probe points on a box's surface: a lattice of 3 to 5 points per edge (corners, edge and face
+// points), inset. Corners alone are not enough: two equal boxes stacked a few mm off-centre in
+// x and y would share only two diagonal corners and tip over that line.
+std::vector<SimTK::Vec3> boxSurfacePoints(const SimTK::Vec3& half) {
+  int n[3];
+  for (int a = 0; a < 3; ++a)
+    n[a] = std::clamp(static_cast<int>(std::ceil(2 * half[a] / kProbeSpacing)) + 1, 3, 5);
   SimTK::Vec3 h = half - SimTK::Vec3(kProbeInset);
-  for (int i = 0; i < 8; ++i)
-    corners.emplace_back((i & 1 ? 1 : -1) * h[0], (i & 2 ? 1 : -1) * h[1], (i & 4 ? 1 : -1) * h[2]);
-  return corners;
+  std::vector<SimTK::Vec3> points;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        bool surface = i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
+        if (!surface) continue;
+        points.emplace_back(h[0] * (2.0 * i / (n[0] - 1) - 1), h[1] * (2.0 * j / (n[1] - 1) - 1),
+                            h[2] * (2.0 * k / (n[2] - 1) - 1));
+      }
+  return points;
 }
 
 std::uint64_t anchorKey(const ContactPoint& p) {
@@ -60,7 +73,7 @@ ContactSolid boxSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod, const Sim
   s.mobod = mobod;
   s.X_BS = X_BS;
   s.half_extents = half;
-  s.probes = boxCorners(half);
+  s.probes = boxSurfacePoints(half);
   s.bounding_radius = half.norm();
   s.is_static = is_static;
   return s;

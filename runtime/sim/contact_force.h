@@ -1,7 +1,7 @@
 // Private to runtime/sim: contact between boxes, spheres and the floor, written as a Simbody
 // Force::Custom because Simbody 3.7 silently ignores brick-brick contact (docs/decisions/006).
 //
-// Each solid's probe points (box corners, inset by kProbeInset) are tested against the other
+// Each solid's probe points (box corners and a lattice on its faces, inset by kProbeInset) are tested against the other
 // solids' volumes (expanded by the same amount, so a resting box sits at its true height).
 // Normal force: Hunt–Crossley, f = k·x·(1 + c·ẋ). Friction: an elastic stiction anchor per
 // contact point (tangential spring k_t = k, damper), capped at μ·f; the anchors live in an
@@ -16,7 +16,8 @@
 
 namespace btgc::sim {
 
-inline constexpr double kProbeInset = 1e-3;  // m
+inline constexpr double kProbeInset = 1e-3;   // m
+inline constexpr double kProbeSpacing = 0.02;  // m, target spacing of box probe points
 
 // The solids that stand for scene shapes. `half` are half extents (box), radius (sphere).
 ContactSolid boxSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod, const SimTK::Transform& X_BS,

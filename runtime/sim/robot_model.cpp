@@ -72,6 +72,7 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
   }
 
   std::set<std::string> joint_names;
+  bool incomplete = false;  // a joint without parent or child: urdfdom explains that one
   std::map<std::string, std::pair<std::string, const xml::Element*>> parent_of;  // child link
   for (const xml::Element* joint : robot.childrenNamed("joint")) {
     const xml::Attribute* name = joint->attribute("name");
@@ -98,7 +99,10 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
     for (const char* role : {"parent", "child"}) {
       const xml::Element* e = joint->child(role);
       const xml::Attribute* link = e ? e->attribute("link") : nullptr;
-      if (!link) continue;  // urdfdom reports a joint without parent/child
+      if (!link) {
+        incomplete = true;
+        continue;
+      }
       if (!links.count(link->value)) {
         diags.report(DiagnosticKind::UrdfUnknownLink, spanOf(file, *link),
                      {name->value, role, link->value});
@@ -115,6 +119,7 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
                     "'"});
   }
   if (diags.errorCount() > errors_before) return false;
+  if (incomplete) return true;
 
   // Follow parents from every link: a walk that comes back is a cycle.
   for (const auto& [link, entry] : parent_of) {
@@ -127,9 +132,9 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
       auto seen = std::find(path.begin(), path.end(), at);
       if (seen != path.end()) {
         if (seen != path.begin()) break;  // reported from the link that starts the cycle
-        std::string chain;
-        for (auto i = path.rbegin(); i != path.rend(); ++i) chain += "'" + *i + "' -> ";
-        chain += "'" + at + "'";
+        // `path` runs from child to parent; print it from parent to child.
+        std::string chain = "'" + at + "'";
+        for (auto i = path.rbegin(); i != path.rend(); ++i) chain += " -> '" + *i + "'";
         diags.report(DiagnosticKind::UrdfCycle, spanOf(file, *entry.second),
                      {"the joints form a cycle " + chain});
         return false;

@@ -51,4 +51,46 @@ Eigen::VectorXd readyPose() {
   return q;
 }
 
+// ^{i-1}T_i = RotX(alpha_{i-1}) · TransX(a_{i-1}) · RotZ(q_i) · TransZ(d_i), then the flange
+// (d = 0.107), the hand (-pi/4 about z) and the TCP (0.1034 along z).
+Eigen::Isometry3d mdhTcp(const Eigen::VectorXd& q) {
+  const double a[7] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
+  const double d[7] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
+  const double alpha[7] = {0, -M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, M_PI / 2, M_PI / 2};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 7; ++i) {
+    T = T * Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()) *
+        Eigen::Translation3d(a[i], 0, 0) * Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(0, 0, d[i]);
+  }
+  return T * Eigen::Translation3d(0, 0, 0.107) *
+         Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, 0.1034);
+}
+
+Eigen::VectorXd handDownAt(double x, double z) {
+  Eigen::VectorXd q = readyPose();
+  auto tcp = [&](double q2, double q4) {
+    Eigen::VectorXd p = q;
+    p[1] = q2;
+    p[3] = q4;
+    p[5] = q2 - q4;  // keeps the hand pointing straight down
+    Eigen::Vector3d t = mdhTcp(p).translation();
+    return Eigen::Vector2d(t.x(), t.z());
+  };
+  Eigen::Vector2d v(q[1], q[3]), target(x, z);
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    Eigen::Vector2d error = target - tcp(v[0], v[1]);
+    if (error.norm() < 1e-10) break;
+    Eigen::Matrix2d J;
+    const double h = 1e-7;
+    J.col(0) = (tcp(v[0] + h, v[1]) - tcp(v[0], v[1])) / h;
+    J.col(1) = (tcp(v[0], v[1] + h) - tcp(v[0], v[1])) / h;
+    v += J.colPivHouseholderQr().solve(error);
+  }
+  q[1] = v[0];
+  q[3] = v[1];
+  q[5] = v[0] - v[1];
+  return q;
+}
+
 }  // namespace btgc::sim::testing

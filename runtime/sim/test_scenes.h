@@ -35,4 +35,12 @@ std::unique_ptr<World> buildWorld(const SceneBuilder& builder, const WorldOption
 // A Panda posture with the hand pointing down in front of the robot.
 Eigen::VectorXd readyPose();
 
+// The Panda's TCP in its base frame from the modified-DH table of Franka's documentation,
+// independent of the URDF.
+Eigen::Isometry3d mdhTcp(const Eigen::VectorXd& q);
+
+// A planar posture (q1 = q3 = q5 = 0, q7 = pi/4) with the hand pointing down and the TCP at
+// (x, 0, z) in the base frame, by Newton's method on q2 and q4 from the ready pose.
+Eigen::VectorXd handDownAt(double x, double z);
+
 }  // namespace btgc::sim::testing

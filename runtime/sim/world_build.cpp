@@ -21,6 +21,7 @@ constexpr double kStopCompliance = 0.01;
 constexpr double kStopDissipation = 1.0;  // 1/(rad/s), Hunt–Crossley-like
 // A link that moves but has no inertial gets this much mass, so the mass matrix stays regular.
 constexpr double kMinimumLinkMass = 1e-4;
+constexpr double kMaxStepSize = 0.002;  // s
 
 SimTK::Transform toTransform(const urdf::Pose& pose) {
   SimTK::Quaternion q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
@@ -328,6 +329,9 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
 
   w.integrator = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(w.system);
   w.integrator->setAccuracy(options.accuracy);
+  // Free flight is exact for the integrator, so unbounded steps would carry a falling box deep
+  // into what it lands on before the error control noticed the contact.
+  w.integrator->setMaximumStepSize(kMaxStepSize);
   w.integrator->initialize(state);
   return std::unique_ptr<World>(new World(std::move(impl)));
 }
