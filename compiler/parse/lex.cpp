@@ -1,5 +1,6 @@
 #include "compiler/parse/lex.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -106,7 +107,7 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
   lexer.removeErrorListeners();  // every input matches some rule (ERROR_CHAR), but be safe
 
   // Stray characters are reported after lexing, so the summary can say how many there were.
-  std::vector<Token> stray;
+  std::vector<Token> stray, unterminated;
   out.tokens.reserve(text.size() / 5 + 16);
   std::uint32_t continuation_end = 0;  // bytes of a multi-byte character already reported
   for (;;) {
@@ -125,11 +126,11 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
         out.comments.push_back({text.substr(token.begin, token.end - token.begin), span});
         diagnostics.report(DiagnosticKind::UnterminatedComment, Span{file, token.begin, token.begin + 2})
             .hint = "close the comment with */ (block comments do not nest)";
+        out.error_offsets.push_back(token.begin);
         break;
       }
       case BtgLexer::UNTERMINATED_STRING:
-        diagnostics.report(DiagnosticKind::UnterminatedString, span).hint =
-            "close the string with \" on the same line";
+        unterminated.push_back(token);
         token.type = BtgLexer::STRING;
         token.unterminated = true;
         out.tokens.push_back(token);
@@ -150,6 +151,17 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
 
   CappedReporter stray_characters(diagnostics, DiagnosticKind::InvalidCharacter,
                                   "unexpected characters");
+  CappedReporter unterminated_strings(diagnostics, DiagnosticKind::UnterminatedString,
+                                      "unterminated strings");
+  for (std::size_t i = 0; i < unterminated.size(); ++i) {
+    const Token& u = unterminated[i];
+    if (Diagnostic* d = unterminated_strings.report(Span{file, u.begin, u.end}, "", unterminated.size() - i - 1))
+      d->hint = "close the string with \" on the same line";
+    out.error_offsets.push_back(u.begin);
+  }
+  out.error_offsets.insert(out.error_offsets.end(), invalid.begin(), invalid.end());
+  for (const Token& s : stray) out.error_offsets.push_back(s.begin);
+  std::sort(out.error_offsets.begin(), out.error_offsets.end());
   for (std::size_t i = 0; i < stray.size(); ++i) {
     const Token& s = stray[i];
     Diagnostic* d = stray_characters.report(

@@ -24,6 +24,9 @@ struct Token {
 struct LexedFile {
   std::vector<Token> tokens;             // no comments, whitespace or stray characters
   std::vector<ast::Comment> comments;    // every comment, in order, with its markers
+  // Where lexical errors were reported, in order: a declaration holding one reports no syntax
+  // error of its own (it would most likely be a consequence).
+  std::vector<std::uint32_t> error_offsets;
 };
 
 // How many diagnostics of one lexical kind are reported one by one before a single summary.

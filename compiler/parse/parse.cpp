@@ -83,24 +83,58 @@ const Token* firstTooDeep(const std::vector<Token>& tokens, TokenRange range, st
   return nullptr;
 }
 
+// A token as small as ANTLR allows (CommonToken is four times bigger): a file of 10 MB can hold
+// millions of tokens, and the parser keeps every token of a declaration alive while it parses.
+class CompactToken : public antlr4::WritableToken {
+ public:
+  CompactToken(const std::string& text, std::size_t type, std::uint32_t begin, std::uint32_t end)
+      : text_(&text), begin_(begin), end_(end), type_(static_cast<std::uint32_t>(type)) {}
+
+  std::string getText() const override {
+    return type_ == kEofType ? std::string("<EOF>") : text_->substr(begin_, end_ - begin_);
+  }
+  size_t getType() const override { return type_ == kEofType ? antlr4::Token::EOF : type_; }
+  size_t getLine() const override { return 0; }
+  size_t getCharPositionInLine() const override { return 0; }
+  size_t getChannel() const override { return antlr4::Token::DEFAULT_CHANNEL; }
+  size_t getTokenIndex() const override { return index_; }
+  size_t getStartIndex() const override { return begin_; }
+  size_t getStopIndex() const override { return end_ == 0 ? 0 : end_ - 1; }
+  antlr4::TokenSource* getTokenSource() const override { return nullptr; }
+  antlr4::CharStream* getInputStream() const override { return nullptr; }
+  std::string toString() const override { return getText(); }
+
+  void setText(const std::string&) override {}
+  void setType(size_t type) override { type_ = static_cast<std::uint32_t>(type); }
+  void setLine(size_t) override {}
+  void setCharPositionInLine(size_t) override {}
+  void setChannel(size_t) override {}
+  void setTokenIndex(size_t index) override { index_ = static_cast<std::uint32_t>(index); }
+
+ private:
+  static constexpr std::uint32_t kEofType = ~std::uint32_t{0};
+  const std::string* text_;
+  std::uint32_t begin_, end_;
+  std::uint32_t type_;
+  std::uint32_t index_ = 0;
+};
+
 // Hands the parser the tokens of one declaration, then an EOF where the next one starts.
 class DeclarationTokenSource : public antlr4::TokenSource {
  public:
-  DeclarationTokenSource(const std::vector<Token>& tokens, TokenRange range, std::uint32_t eof_offset)
-      : tokens_(tokens), next_(range.begin), end_(range.end), eof_offset_(eof_offset) {}
+  DeclarationTokenSource(const std::string& text, const std::vector<Token>& tokens)
+      : text_(text), tokens_(tokens) {}
+  void select(TokenRange range, std::uint32_t eof_offset) {
+    next_ = range.begin;
+    end_ = range.end;
+    eof_offset_ = eof_offset;
+  }
 
   std::unique_ptr<antlr4::Token> nextToken() override {
-    if (next_ >= end_) {
-      auto eof = std::make_unique<antlr4::CommonToken>(antlr4::Token::EOF);
-      eof->setStartIndex(eof_offset_);
-      eof->setStopIndex(eof_offset_ == 0 ? 0 : eof_offset_ - 1);
-      return eof;
-    }
+    if (next_ >= end_)  // an empty EOF token where the next declaration starts
+      return std::make_unique<CompactToken>(text_, antlr4::Token::EOF, eof_offset_, eof_offset_);
     const Token& t = tokens_[next_++];
-    auto token = std::make_unique<antlr4::CommonToken>(t.type);
-    token->setStartIndex(t.begin);
-    token->setStopIndex(t.end - 1);
-    return token;
+    return std::make_unique<CompactToken>(text_, t.type, t.begin, t.end);
   }
   size_t getLine() const override { return 0; }
   size_t getCharPositionInLine() override { return 0; }
@@ -111,10 +145,81 @@ class DeclarationTokenSource : public antlr4::TokenSource {
   }
 
  private:
+  const std::string& text_;
   const std::vector<Token>& tokens_;
-  std::size_t next_, end_;
-  std::uint32_t eof_offset_;
+  std::size_t next_ = 0, end_ = 0;
+  std::uint32_t eof_offset_ = 0;
 };
+
+// One parser for the whole file, pointed at one declaration after the other (constructing one
+// per declaration costs more than parsing it).
+class DeclarationParser {
+ public:
+  DeclarationParser(const std::string& text, const std::vector<Token>& tokens, FileId file)
+      : text_(text), tokens_(tokens), file_(file), source_(text, tokens), stream_(&source_),
+        parser_(&stream_) {
+    parser_.removeErrorListeners();
+  }
+
+  // Where the declaration [range) ends: where the next one starts, or the end of the file.
+  std::uint32_t endOffset(TokenRange range) const {
+    return range.end < tokens_.size() ? tokens_[range.end].begin
+                                      : static_cast<std::uint32_t>(text_.size());
+  }
+
+  // Parses tokens [range) as one declaration. On success returns the tree (valid until the next
+  // call); on failure returns nullptr and fills `error`.
+  BtgParser::ChunkContext* parse(TokenRange range, std::optional<parse::SyntaxErrorReport>& error) {
+    source_.select(range, endOffset(range));
+    stream_.setTokenSource(&source_);
+    parser_.setTokenStream(&stream_);
+    // Stage 1: SLL prediction, bail at the first problem. Almost every declaration ends here.
+    parser_.setErrorHandler(bail_);
+    interpreter()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+    try {
+      return parser_.chunk();
+    } catch (const antlr4::ParseCancellationException&) {
+    }
+    // Stage 2: full LL, which is exact: a failure now is a real syntax error, and the strategy
+    // describes the first one.
+    parse::ChunkView view{text_, tokens_, range.begin, range.end, file_};
+    parser_.setTokenStream(&stream_);  // resets the parser, but does not rewind the stream:
+    stream_.seek(0);
+    parser_.setErrorHandler(parse::makeFirstErrorStrategy(view, error));
+    interpreter()->setPredictionMode(antlr4::atn::PredictionMode::LL);
+    BtgParser::ChunkContext* tree = nullptr;
+    try {
+      tree = parser_.chunk();
+    } catch (const antlr4::ParseCancellationException&) {
+      tree = nullptr;
+    }
+    if (tree != nullptr && !error) return tree;
+    if (!error) {  // not expected: the strategy records every error it bails on
+      const Token& first = tokens_[range.begin];
+      error = parse::SyntaxErrorReport{Span{file_, first.begin, first.end},
+                                       "this declaration could not be parsed", "", std::nullopt};
+    }
+    return nullptr;
+  }
+
+ private:
+  antlr4::atn::ParserATNSimulator* interpreter() {
+    return parser_.getInterpreter<antlr4::atn::ParserATNSimulator>();
+  }
+
+  const std::string& text_;
+  const std::vector<Token>& tokens_;
+  FileId file_;
+  DeclarationTokenSource source_;
+  antlr4::CommonTokenStream stream_;
+  BtgParser parser_;
+  std::shared_ptr<antlr4::ANTLRErrorStrategy> bail_ = std::make_shared<antlr4::BailErrorStrategy>();
+};
+
+bool hasLexicalError(const std::vector<std::uint32_t>& offsets, std::uint32_t begin, std::uint32_t end) {
+  auto it = std::lower_bound(offsets.begin(), offsets.end(), begin);
+  return it != offsets.end() && *it < end;
+}
 
 }  // namespace
 
@@ -138,9 +243,13 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
   const std::vector<Token>& tokens = lexed.tokens;
   const std::size_t nesting_limit = std::min(options.max_nesting, kHardNestingLimit);
   std::size_t syntax_errors = 0;
-  for (TokenRange range : splitDeclarations(tokens)) {
+  DeclarationParser parser(text, tokens, file);
+  const std::vector<TokenRange> declarations = splitDeclarations(tokens);
+  out.decls.reserve(declarations.size());
+  for (TokenRange range : declarations) {
+    const Token& first = tokens[range.begin];
     if (syntax_errors >= kMaxSyntaxErrors) {
-      diagnostics.report(DiagnosticKind::SyntaxError, Span{file, tokens[range.begin].begin, tokens[range.begin].end},
+      diagnostics.report(DiagnosticKind::SyntaxError, Span{file, first.begin, first.end},
                          {"too many syntax errors; the rest of the file is not parsed"})
           .hint = "is this a .btg file?";
       break;
@@ -152,45 +261,16 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
       ++syntax_errors;
       continue;
     }
-
-    const std::uint32_t eof_offset = range.end < tokens.size()
-        ? tokens[range.end].begin : static_cast<std::uint32_t>(text.size());
-    DeclarationTokenSource token_source(tokens, range, eof_offset);
-    antlr4::CommonTokenStream stream(&token_source);
-    BtgParser parser(&stream);
-    parser.removeErrorListeners();
-
-    // Stage 1: SLL prediction, bail at the first problem. Almost every declaration ends here.
-    parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
-    parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
-        antlr4::atn::PredictionMode::SLL);
-    BtgParser::ChunkContext* tree = nullptr;
     std::optional<parse::SyntaxErrorReport> error;
-    try {
-      tree = parser.chunk();
-    } catch (const antlr4::ParseCancellationException&) {
-      // Stage 2: full LL, which is exact; a failure now is a real syntax error.
-      parse::ChunkView view{text, tokens, range.begin, range.end, file};
-      stream.seek(0);
-      parser.reset();
-      parser.setErrorHandler(parse::makeFirstErrorStrategy(view, error));
-      parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
-          antlr4::atn::PredictionMode::LL);
-      try {
-        tree = parser.chunk();
-      } catch (const antlr4::ParseCancellationException&) {
-        tree = nullptr;
-      }
-    }
-    if (tree != nullptr && !error) {
+    if (BtgParser::ChunkContext* tree = parser.parse(range, error)) {
       parse::addDeclaration(tree, text, out, diagnostics);
       continue;
     }
+    // A stray character or an unterminated string in or just before the declaration was
+    // reported already and is the likely cause: one error is enough.
+    const std::uint32_t begin = range.begin == 0 ? 0 : tokens[range.begin - 1].end;
+    if (hasLexicalError(lexed.error_offsets, begin, parser.endOffset(range))) continue;
     ++syntax_errors;
-    if (!error) {  // not expected: the strategy records every error it bails on
-      error = parse::SyntaxErrorReport{Span{file, tokens[range.begin].begin, tokens[range.begin].end},
-                                       "this declaration could not be parsed", "", std::nullopt};
-    }
     Diagnostic& d = diagnostics.report(DiagnosticKind::SyntaxError, error->span, {error->message});
     d.hint = error->hint;
     if (error->opened_at) d.notes.push_back({*error->opened_at, "opened here"});

@@ -43,6 +43,24 @@ struct Parsed {
     }
     return out;
   }
+  // Every diagnostic points into the file: at a real character that is not a line break (so
+  // never past the end of a line or of the file), or at offset 0 of an empty file.
+  bool spansAreValid() const {
+    const std::string& text = sources.file(id).text();
+    for (const Diagnostic& d : diagnostics.diagnostics()) {
+      const Span s = d.span;
+      if (s.file != id) return false;
+      if (text.empty() ? (s.begin != 0 || s.end != 0)
+                       : (s.begin >= s.end || s.end > text.size() || text[s.begin] == '\n'))
+        return false;
+    }
+    return true;
+  }
+  std::size_t count(DiagnosticKind kind) const {
+    std::size_t n = 0;
+    for (const Diagnostic& d : diagnostics.diagnostics()) n += d.kind == kind;
+    return n;
+  }
   std::string where(Span s) const {
     LineCol lc = sources.file(s.file).lineCol(s.begin);
     return std::to_string(lc.line) + ":" + std::to_string(lc.column);

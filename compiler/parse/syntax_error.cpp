@@ -80,10 +80,11 @@ const char* declKind(std::size_t rule) {
   }
 }
 
-// "action 'Pick'": the top-level declaration around ctx, named when its name is parsed.
+// "action 'Pick'": the declaration around ctx (a task counts), named when its name is parsed.
 std::string describeDecl(const ChunkView& c, ParserRuleContext* ctx) {
   for (; ctx != nullptr; ctx = dynamic_cast<ParserRuleContext*>(ctx->parent)) {
     std::size_t rule = ctx->getRuleIndex();
+    if (rule == BtgParser::RuleTaskDecl) return named("task", firstName(c, ctx));
     if (rule == BtgParser::RuleDomainDecl) return "the domain declaration";
     if (rule == BtgParser::RuleImportDecl) return "the import";
     if (const char* kind = declKind(rule)) return named(kind, firstName(c, ctx));
@@ -124,7 +125,13 @@ std::string describeConstruct(const ChunkView& c, ParserRuleContext* ctx) {
         return callee.empty() ? std::string("the arguments of a call") : "the arguments of '" + callee + "'";
       }
       case BtgParser::RuleCall:
-        return "the call to '" + firstName(c, ctx) + "'" + in(ctx);
+      case BtgParser::RulePolicyItem: {
+        auto* item = dynamic_cast<BtgParser::PolicyItemContext*>(ctx);
+        if (item != nullptr && item->call() == nullptr) continue;  // a hyperparameter
+        ParserRuleContext* call = item != nullptr ? item->call() : ctx;
+        std::string decl = describeDecl(c, ctx);
+        return "the call to '" + firstName(c, call) + "'" + (decl.empty() ? "" : " in " + decl);
+      }
       case BtgParser::RuleHyperParam:
       case BtgParser::RuleHyperDomain: {
         ParserRuleContext* param = ctx->getRuleIndex() == BtgParser::RuleHyperParam ? ctx : parent(ctx);
