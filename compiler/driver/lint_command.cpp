@@ -27,7 +27,11 @@ int RunLint(const LintCommandOptions& options, DriverContext& context) {
     DiagnosticSink diagnostics;
     CheckResult result = Check(file, context.fs, sources, check_options, diagnostics);
     // Lint reasons about a consistent model; with errors there is none, and the errors say why.
-    if (result.domain) Lint(*result.domain, result.files, lint_options, diagnostics);
+    if (result.domain) {
+      LintOptions file_options = lint_options;
+      file_options.sources = &sources;  // maps `// btg-allow(...)` comments to lines
+      Lint(*result.domain, result.files, file_options, diagnostics);
+    }
     reporter.add(sources, diagnostics, file);
   }
   reporter.finish();

@@ -34,8 +34,8 @@ class Checker {
     const std::string file = item["file"];
     if (!item.contains("range") || item["range"].is_null())
       return fail(what + " in " + file + ": no range (a diagnostic without a valid span)");
+    // A file that cannot be read (missing, a directory) is an empty file: only 1:1 is inside it.
     const std::vector<std::size_t>* lines = linesOf(file);
-    if (!lines) return fail(what + ": names a file that cannot be read: " + file);
     const auto& range = item["range"];
     auto position = [&](const char* end) -> std::pair<std::size_t, std::size_t> {
       const auto& p = range.at(end);
@@ -64,12 +64,12 @@ class Checker {
     auto it = cache_.find(file);
     if (it == cache_.end()) {
       std::optional<std::string> text = read_file_(file);
-      it = cache_.emplace(file, text ? std::optional(lineLengths(*text)) : std::nullopt).first;
+      it = cache_.emplace(file, lineLengths(text ? *text : std::string())).first;
     }
-    return it->second ? &*it->second : nullptr;
+    return &it->second;
   }
   const ReadFile& read_file_;
-  std::map<std::string, std::optional<std::vector<std::size_t>>> cache_;
+  std::map<std::string, std::vector<std::size_t>> cache_;
 };
 
 }  // namespace

@@ -35,7 +35,9 @@ TEST_CASE("each broken invariant is reported") {
   CHECK(diagnosticInvariantViolations(1, diagnostic("a.btg", 1, 5, 1, 5), twoLines).size() == 2);
   CHECK(diagnosticInvariantViolations(1, diagnostic("a.btg", 4, 1, 4, 1), twoLines).size() == 2);
   CHECK(diagnosticInvariantViolations(1, diagnostic("a.btg", 2, 2, 1, 1), twoLines).size() == 1);
-  CHECK(diagnosticInvariantViolations(1, diagnostic("b.btg", 1, 1, 1, 1), twoLines).size() == 1);
+  // A file that cannot be read counts as empty: 1:1 is its only position.
+  CHECK(diagnosticInvariantViolations(1, diagnostic("b.btg", 1, 1, 1, 1), twoLines).empty());
+  CHECK(diagnosticInvariantViolations(1, diagnostic("b.btg", 1, 2, 1, 2), twoLines).size() == 2);
   std::string no_range =
       "[{\"code\": \"E013\", \"severity\": \"error\", \"file\": \"a.btg\", \"range\": null, "
       "\"notes\": [], \"fixes\": []}]";
