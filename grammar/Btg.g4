@@ -117,6 +117,7 @@ taskDecl      : 'task' name ':' 'goal' literal (',' literal)* ';' ;
 // ---------------------------------------------------------------- lexer
 // compiler/parse feeds the lexer one code unit per source BYTE (bytes >= 0x80 become U+0080 to
 // U+00FF), so token indices are byte offsets. Invalid UTF-8 bytes arrive as spaces.
+// Keep the keywords first, DOMAIN to GOAL: compiler/parse/syntax_error.cpp relies on the range.
 
 DOMAIN    : 'domain' ;
 IMPORT    : 'import' ;

@@ -140,7 +140,14 @@ std::string describeConstruct(const ChunkView& c, ParserRuleContext* ctx) {
       case BtgParser::RuleSceneItem: {
         auto* item = static_cast<BtgParser::SceneItemContext*>(ctx);
         std::string kind = item->kind ? text(c, item->kind) : std::string("scene item");
-        return named(kind, firstName(c, ctx)) + (in(ctx).empty() ? "" : " in" + in(ctx).substr(3));
+        return named(kind, firstName(c, ctx)) + in(ctx);
+      }
+      case BtgParser::RuleSceneProp: {
+        std::string key = firstName(c, ctx);
+        if (dynamic_cast<BtgParser::KeypointPropContext*>(ctx)) key = "keypoint";
+        auto* item = dynamic_cast<BtgParser::SceneItemContext*>(parent(ctx));
+        if (item == nullptr || item->kind == nullptr) return named("property", key);
+        return named("property", key) + " of " + named(text(c, item->kind), firstName(c, item));
       }
       case BtgParser::RuleObjectsClause:
         return "the objects clause" + in(ctx);
@@ -246,9 +253,13 @@ bool onlyClosers(const TokenSet& set) {
   return !set.empty();
 }
 
-bool isWordOrValue(std::size_t type) {
-  return isName(type) || type == BtgParser::NUMBER || type == BtgParser::QUANTITY ||
-         type == BtgParser::STRING;
+// Tokens after which "expected X after 'tok'" reads well: keywords and the separators that
+// announce what follows (not brackets: "in the parameters of action 'A'" says more).
+bool introducesSomething(std::size_t type) {
+  if (type >= BtgParser::DOMAIN && type <= BtgParser::GOAL) return !isName(type);
+  return type == BtgParser::COLON || type == BtgParser::COMMA || type == BtgParser::ARROW ||
+         type == BtgParser::EQUALS || type == BtgParser::PIPE || type == BtgParser::DOT ||
+         type == BtgParser::MINUS;
 }
 
 bool newlineBetween(const std::string& text, std::uint32_t begin, std::uint32_t end) {
@@ -333,9 +344,7 @@ class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
     std::string where;
     if (expected == TokenSet{BtgParser::SEMI}) {
       if (!construct.empty()) where = " after " + construct;
-    } else if (previous != nullptr && !isWordOrValue(previous->type) &&
-               previous->type != BtgParser::RPAREN && previous->type != BtgParser::RBRACE &&
-               previous->type != BtgParser::RBRACK && previous->type != BtgParser::SEMI) {
+    } else if (previous != nullptr && introducesSomething(previous->type)) {
       where = " after '" + clip(tokenText(c, *previous)) + "'";
       if (!decl.empty() && decl.find('\'') != std::string::npos) where += " in " + decl;
     } else if (!construct.empty()) {
@@ -352,8 +361,10 @@ class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
                         ? Span{c.file, c.tokens[found].begin, c.tokens[found].end}
                         : endOfFileSpan(c.text, c.file);
     }
+    // When the declaration ran out, say which bracket is still open.
     for (std::size_t closer : {BtgParser::RBRACE, BtgParser::RPAREN, BtgParser::RBRACK})
-      if (expected.count(closer) && !report.opened_at) report.opened_at = openBracket(c, found, closer);
+      if (found_is_end && expected.count(closer) && !report.opened_at)
+        report.opened_at = openBracket(c, found, closer);
     if (ctx && ctx->getRuleIndex() == BtgParser::RuleParam && expected.count(BtgParser::COLON))
       report.hint = "parameters are written name: type, e.g. x: block";
     if (ctx && ctx->getRuleIndex() == BtgParser::RuleLiteral && expected.count(BtgParser::LPAREN))

@@ -29,7 +29,7 @@ TEST_CASE("what was expected is said as what it starts") {
   CHECK(errorsOf("tasks T {\n  task t: goal ;\n}\n") ==
         "2:16: E013 expected a literal such as On(x, s) after 'goal' in task 't', found ';'\n");
   CHECK(errorsOf("action A(r: arm) {\n  effect: X(r);\n}\n") ==
-        "2:3: E013 expected a clause (pre:, add:, del:, policy: or cost:) or '}' after '{' in action 'A', found 'effect'\n");
+        "2:3: E013 expected a clause (pre:, add:, del:, policy: or cost:) or '}' in action 'A', found 'effect'\n");
   CHECK(errorsOf("foo bar;\n") ==
         "1:1: E013 expected a declaration (type, sense, primitive, predicate, action, policy, scene or tasks), found 'foo'\n");
   CHECK(errorsOf("type ;\n") == "1:6: E013 expected a name after 'type', found ';'\n");
