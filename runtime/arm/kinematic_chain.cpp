@@ -153,6 +153,25 @@ JointVector KinematicChain::clampToLimits(const JointVector& q) const {
   return c;
 }
 
+JointVector KinematicChain::centreConfiguration() const {
+  JointVector c = JointVector::Zero(dof());
+  for (int i = 0; i < dof(); ++i)
+    if (std::isfinite(joints_[i].lower) && std::isfinite(joints_[i].upper))
+      c[i] = 0.5 * (joints_[i].lower + joints_[i].upper);
+  return c;
+}
+
+double KinematicChain::limitProximity(const JointVector& q) const {
+  double sum = 0;
+  for (int i = 0; i < dof(); ++i) {
+    const ChainJoint& j = joints_[i];
+    if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.upper <= j.lower) continue;
+    const double x = (q[i] - 0.5 * (j.lower + j.upper)) / (0.5 * (j.upper - j.lower));
+    sum += x * x;
+  }
+  return sum;
+}
+
 Eigen::Isometry3d KinematicChain::tipPose(const JointVector& q) const {
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   for (int i = 0; i < dof(); ++i) x = x * joints_[i].origin * jointMotion(joints_[i], q[i]);

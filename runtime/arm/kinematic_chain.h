@@ -59,6 +59,11 @@ class KinematicChain {
   JointVector upperLimits() const;
   bool withinLimits(const JointVector& q, double tolerance = 1e-9) const;
   JointVector clampToLimits(const JointVector& q) const;
+  // The middle of every joint's range (0 for continuous joints): a posture far from all limits.
+  JointVector centreConfiguration() const;
+  // How close q is to the limits: Σ ((q_i − centre_i) / half-range_i)², 0 at the centre, 1 for
+  // each joint on a limit. Continuous joints count nothing.
+  double limitProximity(const JointVector& q) const;
 
   // Forward kinematics: the tip's pose in the base frame.
   Eigen::Isometry3d tipPose(const JointVector& q) const;

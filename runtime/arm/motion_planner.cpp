@@ -51,6 +51,12 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
   return plan;
 }
 
+double planCost(const KinematicChain& chain, const JointVector& q_start, const MotionPlan& plan,
+                const MotionOptions& options) {
+  const JointVector& q = plan.trajectory.finalConfiguration();
+  return chain.limitProximity(q) + options.motion_weight * (q - q_start).squaredNorm();
+}
+
 MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
                      const Eigen::Isometry3d& target, const MotionOptions& options) {
   MotionPlan line = planStraightLine(chain, q_start, target, options);
@@ -58,13 +64,23 @@ MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
 
   MotionPlan plan;
   plan.target = target;
-  plan.final_ik = solveIk(chain, target, q_start, options.ik);
-  if (!plan.final_ik.ok) {
-    plan.reason = plan.final_ik.reason;
-    return plan;
+  for (const JointVector& seed : {q_start, chain.centreConfiguration()}) {
+    IkResult solved = solveIk(chain, target, seed, options.ik);
+    if (!solved.ok) {
+      if (plan.reason.empty()) plan.reason = solved.reason;
+      if (!plan.ok) plan.final_ik = std::move(solved);
+      continue;
+    }
+    MotionPlan candidate;
+    candidate.ok = true;
+    candidate.target = target;
+    candidate.trajectory.append(chain, JointPath({q_start, solved.q}), options.limits);
+    candidate.final_ik = std::move(solved);
+    if (!plan.ok || planCost(chain, q_start, candidate, options) <
+                        planCost(chain, q_start, plan, options))
+      plan = std::move(candidate);
   }
-  plan.trajectory.append(chain, JointPath({q_start, plan.final_ik.q}), options.limits);
-  plan.ok = true;
+  if (plan.ok) plan.reason.clear();
   return plan;
 }
 

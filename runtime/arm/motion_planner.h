@@ -3,7 +3,10 @@
 //    `waypoint_spacing` along the line, each solve warm-started from the previous one, joined
 //    by a spline; so the hand really moves along the line (a top grasp descends vertically);
 //  - a reach: the straight line when it is feasible, otherwise a minimum-jerk joint-space move
-//    to an IK solution of the target (when the line leaves the workspace or needs a flip).
+//    to an IK solution of the target (when the line leaves the workspace or needs a flip). The
+//    joint-space goal is the better of the solutions seeded from the current configuration and
+//    from the middle of the joint ranges (planCost), so a long move ends in a posture with room
+//    to move on, not wherever the warm start happened to converge.
 #pragma once
 
 #include <string>
@@ -21,6 +24,7 @@ struct MotionOptions {
   double max_rotation_speed = 1.0;    // rad/s of the hand along a line
   double max_joint_jump = 0.35;       // rad between neighbouring waypoints; more = a flip
   bool allow_joint_space_fallback = true;  // reach only
+  double motion_weight = 0.25;        // planCost: weight of the joint distance travelled
 };
 
 struct MotionPlan {
@@ -36,6 +40,11 @@ struct MotionPlan {
 // slerped). Fails when a waypoint has no IK solution or needs a joint jump.
 MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_start,
                             const Eigen::Isometry3d& target, const MotionOptions& options = {});
+
+// How good a plan's end posture is: its limit proximity plus motion_weight × |q_end − q_start|².
+// Lower is better; used to choose among alternative goals.
+double planCost(const KinematicChain& chain, const JointVector& q_start, const MotionPlan& plan,
+                const MotionOptions& options);
 
 // A straight line if possible, else (when allowed) a joint-space move.
 MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,

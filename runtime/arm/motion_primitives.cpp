@@ -136,11 +136,10 @@ class Reach : public HandMotion {
         if (best.reason.empty()) best.reason = plan.reason;  // the reason for the yaw asked for
         continue;
       }
-      // The gripper is symmetric: take the turn that moves the joints least.
-      auto moved = [&](const MotionPlan& p) {
-        return (p.trajectory.finalConfiguration() - q0).norm();
-      };
-      if (!best.ok || moved(plan) < moved(best)) best = std::move(plan);
+      // The gripper is symmetric: take the turn that ends in the better posture.
+      if (!best.ok || planCost(arm().chain, q0, plan, options().motion) <
+                          planCost(arm().chain, q0, best, options().motion))
+        best = std::move(plan);
     }
     return best;
   }

@@ -276,8 +276,10 @@ std::string describe(const PolicyReport& report) {
   out << "\n";
   for (const StepReport& step : report.steps) {
     out << "  " << stepStatusName(step.outcome.status) << " " << step.call;
+    std::snprintf(buffer, sizeof buffer, " in %.2f s", step.outcome.duration);
+    out << buffer;
     if (step.outcome.has_target) {
-      std::snprintf(buffer, sizeof buffer, " [%.1f mm, %.1f deg from target]",
+      std::snprintf(buffer, sizeof buffer, ", %.2f mm / %.2f deg from the target",
                     step.outcome.position_error * 1e3,
                     step.outcome.orientation_error * 180 / M_PI);
       out << buffer;
