@@ -1,5 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+
 #include "compiler/check/check_test_util.h"
 #include "compiler/model/domain.h"
 
@@ -185,5 +190,37 @@ tasks T in nowhere { init: Nope(o); task t: goal On(o, o); }
     CHECK(d.span.valid());
     CHECK(d.span.file < c.sources.size());
     CHECK(d.span.end <= c.sources.file(d.span.file).text().size());
+  }
+}
+
+TEST_CASE("mutated sources never crash the checker and every diagnostic has a location") {
+  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/blocks.btg");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string original = buffer.str();
+  const char* const fragments[] = {"x", "_", "?", "not ", "(", ")", ",", ";", "1cm", "-", "."};
+  std::mt19937 random(20260101);  // fixed seed: the same mutations on every run
+  for (int round = 0; round < 150; ++round) {
+    std::string text = original;
+    for (int edit = 0; edit < 3; ++edit) {
+      std::size_t at = random() % text.size();
+      std::size_t length = random() % 12;
+      switch (random() % 3) {
+        case 0: text.erase(at, length); break;
+        case 1: text.insert(at, fragments[random() % std::size(fragments)]); break;
+        case 2: text.insert(at, text.substr(random() % text.size(), length)); break;
+      }
+    }
+    Files f;
+    f.prelude = false;
+    f.files["main.btg"] = text;
+    Checked c = checkFiles(f);
+    if (c.hasModel()) c.lint();
+    for (const Diagnostic& d : c.diagnostics.diagnostics()) {
+      REQUIRE(d.span.valid());
+      REQUIRE(d.span.file < c.sources.size());
+      REQUIRE(d.span.begin <= d.span.end);
+      REQUIRE(d.span.end <= c.sources.file(d.span.file).text().size());
+    }
   }
 }

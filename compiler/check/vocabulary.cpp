@@ -53,25 +53,37 @@ void breakInheritanceCycles(CheckContext& ctx) {
 void checkTypes(CheckContext& ctx) {
   auto& types = ctx.domain.types;
   ctx.broken_type.assign(types.size(), false);
+  // `type a, b : p keypoints(k);` declares several types from one declaration: it is checked
+  // once, and its parent and keypoints are copied to each.
+  const ast::TypeDecl* checked = nullptr;
+  model::Type shared;
+  bool shared_broken = false;
   for (const DeclaredType& d : ctx.types) {
-    UnknownNames unknown(ctx.diags);
-    model::Type& type = types[d.index];
-    type.parent = 0;
-    if (d.decl->parent) {
-      TypeId parent = ctx.resolveObjectType(*d.decl->parent, unknown);
-      if (parent == kErrorType) ctx.broken_type[d.index] = true;
-      else type.parent = parent;
+    if (d.decl != checked) {
+      checked = d.decl;
+      UnknownNames unknown(ctx.diags);
+      shared = model::Type{};
+      shared.parent = 0;
+      shared_broken = false;
+      if (d.decl->parent) {
+        TypeId parent = ctx.resolveObjectType(*d.decl->parent, unknown);
+        if (parent == kErrorType) shared_broken = true;
+        else shared.parent = parent;
+      }
+      const auto& keypoints = d.decl->keypoints;
+      for (std::size_t i = 0; i < keypoints.size(); ++i) {
+        bool repeated = false;
+        for (std::size_t j = 0; j < i && !repeated; ++j)
+          if (keypoints[j].text == keypoints[i].text) {
+            ctx.reportDuplicate("keypoint", keypoints[i], keypoints[j].span);
+            repeated = true;
+          }
+        if (!repeated) shared.keypoints.push_back(ctx.intern(keypoints[i].text));
+      }
     }
-    const auto& keypoints = d.decl->keypoints;
-    for (std::size_t i = 0; i < keypoints.size(); ++i) {
-      bool repeated = false;
-      for (std::size_t j = 0; j < i && !repeated; ++j)
-        if (keypoints[j].text == keypoints[i].text) {
-          ctx.reportDuplicate("keypoint", keypoints[i], keypoints[j].span);
-          repeated = true;
-        }
-      if (!repeated) type.keypoints.push_back(ctx.intern(keypoints[i].text));
-    }
+    types[d.index].parent = shared.parent;
+    types[d.index].keypoints = shared.keypoints;
+    ctx.broken_type[d.index] = shared_broken;
   }
   breakInheritanceCycles(ctx);
   // A type below a broken one is broken too: where it really sits is unknown.

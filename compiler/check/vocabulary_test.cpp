@@ -107,3 +107,8 @@ TEST_CASE("repeated parameter names are E030") {
   CHECK(c.codes() == std::vector<std::string>{"E030"});
   CHECK(c.first("E030")->message == "parameter 'x' is already declared");
 }
+
+TEST_CASE("a misspelled parent of a multi-name type declaration is reported once") {
+  Checked c = checkText("type cup, bowl : movabl keypoints(rim, rim);\n");
+  CHECK(c.codes() == std::vector<std::string>{"E031", "E030"});
+}
