@@ -7,14 +7,13 @@
 namespace btgc::driver {
 
 int RunCheck(const CheckCommandOptions& options, DriverContext& context) {
-  if (options.dump != DumpKind::None && options.diagnostics.format != DiagnosticFormat::Text)
+  if (options.dump != DumpKind::None && options.compile.format != DiagnosticFormat::Text)
     return context.usageError("check",
                               "--dump writes text to stdout; it cannot be combined with "
                               "--diagnostics-format=json or sarif, which write there too");
 
-  CheckOptions check_options;
-  check_options.import_paths = context.importPaths(options.diagnostics.import_dirs);
-  DiagnosticReporter reporter(context, options.diagnostics);
+  const CheckOptions check_options = context.checkOptions(options.compile);
+  DiagnosticReporter reporter(context, options.compile);
   for (const std::string& file : options.files) {
     SourceMap sources;
     DiagnosticSink diagnostics;

@@ -13,7 +13,7 @@ enum class DumpKind { None, Ast, Model };
 struct CheckCommandOptions {
   std::vector<std::string> files;
   DumpKind dump = DumpKind::None;  // --dump=ast|model: a stable text dump on stdout
-  DiagnosticOptions diagnostics;
+  CompileOptions compile;
 };
 
 int RunCheck(const CheckCommandOptions& options, DriverContext& context);

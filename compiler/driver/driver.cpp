@@ -51,8 +51,8 @@ class CommandRegistry {
   std::function<int()> selected_;
 };
 
-// The flags shared by every command that compiles .btg files.
-void addDiagnosticFlags(CLI::App* command, DiagnosticOptions& options) {
+// The flags shared by every command that compiles .btg files (CompileOptions).
+void addCompileFlags(CLI::App* command, CompileOptions& options) {
   static const std::map<std::string, DiagnosticFormat> formats{
       {"text", DiagnosticFormat::Text},
       {"json", DiagnosticFormat::Json},
@@ -68,6 +68,11 @@ void addDiagnosticFlags(CLI::App* command, DiagnosticOptions& options) {
       ->type_name("DIR")
       ->allow_extra_args(false);
   command->add_flag("--werror", options.werror, "Treat warnings as errors (and exit 1)");
+  command->add_option("--max-file-size", options.max_file_bytes,
+                      "Refuse (E004) files larger than this many bytes")
+      ->type_name("BYTES")
+      ->check(CLI::PositiveNumber)
+      ->default_str(std::to_string(options.max_file_bytes));
   command->add_option("--color", options.color, "Colour text diagnostics: auto, always, never")
       ->transform(CLI::CheckedTransformer(colors))
       ->default_str("auto");
@@ -92,7 +97,7 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
         ->type_name("FILE");
     command->add_option("--dump", options.dump, "Print the AST or the checked model on stdout")
         ->transform(CLI::CheckedTransformer(dumps));
-    addDiagnosticFlags(command, options.diagnostics);
+    addCompileFlags(command, options.compile);
   }
   {
     auto [options, command] = registry.add<LintCommandOptions>(
@@ -109,7 +114,7 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
                         "Never report this warning (code or name; repeatable)")
         ->type_name("W0xx")
         ->allow_extra_args(false);
-    addDiagnosticFlags(command, options.diagnostics);
+    addCompileFlags(command, options.compile);
   }
 }
 

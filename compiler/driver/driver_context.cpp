@@ -34,6 +34,13 @@ std::vector<std::string> DriverContext::importPaths(
   return paths;
 }
 
+CheckOptions DriverContext::checkOptions(const CompileOptions& options) const {
+  CheckOptions check;
+  check.import_paths = importPaths(options.import_dirs);
+  check.max_file_bytes = options.max_file_bytes;
+  return check;
+}
+
 int DriverContext::usageError(const std::string& command, const std::string& message) const {
   std::string program = command.empty() ? "btgc" : "btgc " + command;
   err << program << ": error: " << message << "\n"
@@ -41,7 +48,7 @@ int DriverContext::usageError(const std::string& command, const std::string& mes
   return static_cast<int>(ExitCode::Usage);
 }
 
-DiagnosticReporter::DiagnosticReporter(DriverContext& context, const DiagnosticOptions& options)
+DiagnosticReporter::DiagnosticReporter(DriverContext& context, const CompileOptions& options)
     : context_(context), options_(options) {}
 
 DiagnosticReporter::~DiagnosticReporter() = default;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/check/check.h"
 #include "compiler/diagnostics/diagnostics.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/driver.h"
@@ -16,13 +17,15 @@ namespace btgc::driver {
 
 enum class ColorMode { Auto, Always, Never };
 
-// The flags every subcommand that compiles .btg files accepts.
-struct DiagnosticOptions {
+// The flags every subcommand that compiles .btg files accepts: how to find and read the files,
+// and how to report what is wrong with them.
+struct CompileOptions {
   DiagnosticFormat format = DiagnosticFormat::Text;
   bool werror = false;
   ColorMode color = ColorMode::Auto;
   std::vector<std::string> import_dirs;  // -I DIR, searched in order after the importer's folder
   std::set<DiagnosticKind> allowed;      // lint --allow: dropped whichever phase reports them
+  std::size_t max_file_bytes = 64u << 20;  // --max-file-size: larger files are E004
 };
 
 struct DriverContext {
@@ -35,6 +38,8 @@ struct DriverContext {
   // ($BTGC_STDLIB, else the source tree's stdlib/, else <exe dir>/../share/btgc/stdlib).
   std::vector<std::string> importPaths(const std::vector<std::string>& import_dirs) const;
   std::string stdlibDir() const;
+  // The checker's options for these flags (import search path, file size limit).
+  CheckOptions checkOptions(const CompileOptions& options) const;
 
   // Prints "btgc <command>: error: <message>" and a hint line; returns ExitCode::Usage.
   int usageError(const std::string& command, const std::string& message) const;
@@ -44,7 +49,7 @@ struct DriverContext {
 // err), JSON/SARIF as one document (to out) on finish(). Counts errors after --werror.
 class DiagnosticReporter {
  public:
-  DiagnosticReporter(DriverContext& context, const DiagnosticOptions& options);
+  DiagnosticReporter(DriverContext& context, const CompileOptions& options);
   ~DiagnosticReporter();
 
   // `root_as_given` is the command-line path of the compilation's root file: paths equal to it
@@ -59,7 +64,7 @@ class DiagnosticReporter {
 
  private:
   DriverContext& context_;
-  DiagnosticOptions options_;
+  CompileOptions options_;
   std::vector<LocatedDiagnostic> buffered_;
   std::size_t errors_ = 0;
   std::size_t warnings_ = 0;

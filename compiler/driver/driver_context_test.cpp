@@ -40,7 +40,7 @@ TEST_CASE("the reporter counts warnings as errors under --werror and drops allow
   sink.report(DiagnosticKind::UnusedPredicate, Span{file, 10, 11}, {"P"});
   sink.report(DiagnosticKind::UnusedPolicy, Span{file, 0, 9}, {"p"});
 
-  DiagnosticOptions options;
+  CompileOptions options;
   DiagnosticReporter plain(context, options);
   plain.add(sources, sink, "a.btg");
   CHECK(plain.errorCount() == 0);
@@ -69,7 +69,7 @@ TEST_CASE("the reporter prints paths as given and sorts by position") {
   sink.report(DiagnosticKind::SyntaxError, Span{imported, 5, 6}, {"third"});
   sink.report(DiagnosticKind::SyntaxError, Span{root, 13, 14}, {"second"});
   sink.report(DiagnosticKind::SyntaxError, Span{root, 5, 6}, {"first"});
-  DiagnosticReporter reporter(context, DiagnosticOptions{});
+  DiagnosticReporter reporter(context, CompileOptions{});
   reporter.add(sources, sink, "/work/dir/../dir/a.btg");
   std::string text = err.str();
   auto first = text.find("/work/dir/../dir/a.btg:1:6: error[E013]: first");

@@ -17,11 +17,10 @@ int RunLint(const LintCommandOptions& options, DriverContext& context) {
     lint_options.allowed.insert(*kind);
   }
 
-  CheckOptions check_options;
-  check_options.import_paths = context.importPaths(options.diagnostics.import_dirs);
-  DiagnosticOptions diagnostic_options = options.diagnostics;
-  diagnostic_options.allowed.insert(lint_options.allowed.begin(), lint_options.allowed.end());
-  DiagnosticReporter reporter(context, diagnostic_options);
+  const CheckOptions check_options = context.checkOptions(options.compile);
+  CompileOptions compile_options = options.compile;
+  compile_options.allowed.insert(lint_options.allowed.begin(), lint_options.allowed.end());
+  DiagnosticReporter reporter(context, compile_options);
   for (const std::string& file : options.files) {
     SourceMap sources;
     DiagnosticSink diagnostics;

@@ -11,7 +11,7 @@ namespace btgc::driver {
 struct LintCommandOptions {
   std::vector<std::string> files;
   std::vector<std::string> allow;  // --allow W003 / --allow goal-never-added: never reported
-  DiagnosticOptions diagnostics;
+  CompileOptions compile;
 };
 
 int RunLint(const LintCommandOptions& options, DriverContext& context);
