@@ -53,12 +53,14 @@ inline void forEach(const Word* w, std::size_t words, Visit&& visit) {
       visit(static_cast<FactId>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
 }
 inline std::size_t hash(const Word* w, std::size_t words) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  // Every input bit must reach the low bits (tables index by them): multiply, then fold down.
+  std::uint64_t h = 0x243f6a8885a308d3ull;
   for (std::size_t i = 0; i < words; ++i) {
-    h ^= w[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdull;
+    h = (h ^ w[i]) * 0x9e3779b97f4a7c15ull;
+    h ^= h >> 32;
   }
-  return static_cast<std::size_t>(h ^ (h >> 33));
+  h *= 0xbf58476d1ce4e5b9ull;
+  return static_cast<std::size_t>(h ^ (h >> 31));
 }
 
 }  // namespace bits

@@ -50,13 +50,42 @@ RegressionPlanner::RegressionPlanner(const SymbolicTask& task, const TaskAnalysi
   }
   init_bits_.assign(words_, 0);
   for (FactId f : task.init) bits::set(init_bits_.data(), f);
+
+  blocked_bits_.assign(a_count * words_, 0);
+  for (GroundActionId a = 0; a < a_count; ++a) {
+    Word* blocked = &blocked_bits_[a * words_];
+    for (FactId q : task.actions[a].pre) {
+      const Word* row = analysis.row(q);
+      for (std::size_t i = 0; i < words_; ++i) blocked[i] |= ~row[i];
+    }
+    const Word* add = &add_bits_[a * words_];
+    const Word* del = &del_bits_[a * words_];
+    for (std::size_t i = 0; i < words_; ++i) blocked[i] = (blocked[i] & ~add[i]) | del[i];
+  }
+
+  // Trie order: explored conditions (the index) are mostly nearer the goal than the conditions
+  // queried later, which have traded far facts for facts near the initial state. Facts far from
+  // the initial state (high h_add) first, then, so a query misses on the first level of a path.
+  std::vector<FactId> order(task.numFacts());
+  for (FactId f = 0; f < order.size(); ++f) order[f] = f;
+  std::vector<std::size_t> degree(task.numFacts(), 0);
+  for (const GroundAction& action : task.actions) {
+    for (FactId f : action.pre) ++degree[f];
+    for (FactId f : action.add) ++degree[f];
+    for (FactId f : action.del) ++degree[f];
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](FactId a, FactId b) { return degree[a] < degree[b]; });
+  fact_rank_.assign(task.numFacts(), 0);
+  for (std::uint32_t r = 0; r < order.size(); ++r) fact_rank_[order[r]] = r;
 }
 
 // One search: the per-run state (Drake's Context) around the shared, immutable planner tables.
 class RegressionSearch {
  public:
-  RegressionSearch(const RegressionPlanner& planner, const SearchOptions& options)
-      : p_(planner), options_(options), w_(planner.words_) {
+  RegressionSearch(const RegressionPlanner& planner, const SearchOptions& options,
+                   const Goal& goal)
+      : p_(planner), options_(options), w_(planner.words_), explored_(rankFor(planner, goal)) {
     result_.words = w_;
     seen_stamp_.assign(planner.task_.actions.size(), 0);
     scratch_.assign(w_, 0);
@@ -65,6 +94,13 @@ class RegressionSearch {
   SearchResult run(const Goal& goal);
 
  private:
+  // Goal facts stay in most conditions until they are regressed away: they go last in the trie.
+  static std::vector<std::uint32_t> rankFor(const RegressionPlanner& planner, const Goal& goal) {
+    std::vector<std::uint32_t> rank = planner.fact_rank_;
+    for (FactId f : goal.facts) rank[f] = 0;
+    return rank;
+  }
+
   struct OpenEntry {
     double f, tie;
     std::uint32_t node;
@@ -82,10 +118,18 @@ class RegressionSearch {
   void push(std::uint32_t node);
   void expand(std::uint32_t node);
   // Hash set of generated conditions -> their latest node.
-  std::uint32_t* findSlot(const Word* condition);
+  // A slot holds (hash tag << 32 | node): the tag saves touching the arena on most mismatches.
+  struct Slot {
+    std::uint64_t* entry;
+    std::uint64_t tag;
+    std::uint32_t node() const { return static_cast<std::uint32_t>(*entry); }
+    bool empty() const { return *entry == kEmptySlot; }
+    void set(std::uint32_t node) { *entry = tag | node; }
+  };
+  static constexpr std::uint64_t kEmptySlot = ~std::uint64_t{0};
+  Slot findSlot(const Word* condition);
   void growTable();
-  void noteFrontier(const Word* condition, double g, std::uint32_t parent, GroundActionId action,
-                    std::uint32_t node);
+  void noteFrontier(const Word* condition, double g, std::uint32_t node);
   bool optimal() const {
     return options_.mode == SearchMode::Ucs || options_.mode == SearchMode::AStar;
   }
@@ -98,7 +142,7 @@ class RegressionSearch {
   SearchResult result_;
   SubsumptionIndex explored_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open_;
-  std::vector<std::uint32_t> table_;  // open addressing; kNone = empty slot
+  std::vector<std::uint64_t> table_;  // open addressing over generated conditions
   std::size_t table_used_ = 0;
   std::vector<std::uint32_t> seen_stamp_;  // per action: the expansion that last considered it
   std::uint32_t stamp_ = 0;
@@ -152,25 +196,31 @@ void RegressionSearch::push(std::uint32_t node) {
   open_.push({f, tie, node});
 }
 
-std::uint32_t* RegressionSearch::findSlot(const Word* condition) {
+RegressionSearch::Slot RegressionSearch::findSlot(const Word* condition) {
   std::size_t mask = table_.size() - 1;
-  std::size_t i = bits::hash(condition, w_) & mask;
-  while (true) {
-    std::uint32_t& slot = table_[i];
-    if (slot == model::kNone || bits::equal(cond(slot), condition, w_)) return &slot;
-    i = (i + 1) & mask;
+  std::uint64_t h = bits::hash(condition, w_);
+  std::uint64_t tag = (h >> 32) << 32;
+  if (tag == (kEmptySlot & ~std::uint64_t{0xffffffff})) tag = 0;  // never looks empty
+  for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+    std::uint64_t& entry = table_[i];
+    if (entry == kEmptySlot) return {&entry, tag};
+    if ((entry & ~std::uint64_t{0xffffffff}) == tag &&
+        bits::equal(cond(static_cast<std::uint32_t>(entry)), condition, w_))
+      return {&entry, tag};
   }
 }
 
 void RegressionSearch::growTable() {
-  std::vector<std::uint32_t> old = std::move(table_);
-  table_.assign(std::max<std::size_t>(1024, old.size() * 2), model::kNone);
-  for (std::uint32_t node : old)
-    if (node != model::kNone) *findSlot(cond(node)) = node;
+  std::vector<std::uint64_t> old = std::move(table_);
+  table_.assign(std::max<std::size_t>(1024, old.size() * 2), kEmptySlot);
+  for (std::uint64_t entry : old)
+    if (entry != kEmptySlot) {
+      auto node = static_cast<std::uint32_t>(entry);
+      findSlot(cond(node)).set(node);
+    }
 }
 
-void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32_t parent,
-                                    GroundActionId action, std::uint32_t node) {
+void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32_t node) {
   // Closest = fewest facts the initial state lacks, then the smallest relaxed distance from the
   // initial state (h_add), then the smallest cost to the goal.
   if (options_.closest_kept == 0) return;
@@ -184,21 +234,18 @@ void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32
     return a.g < b.g;
   };
   if (full && !better(candidate, closest_.back())) return;
-  if (candidate.node == model::kNone)  // a dead end worth keeping: store its condition
-    candidate.node = addNode(condition, g, parent, action, SearchNode::Status::DeadEnd);
   closest_.insert(std::upper_bound(closest_.begin(), closest_.end(), candidate, better), candidate);
   if (closest_.size() > options_.closest_kept) closest_.pop_back();
 }
 
 std::size_t RegressionSearch::bytesInUse() const {
   return result_.conditions.capacity() * sizeof(Word) +
-         result_.nodes.capacity() * sizeof(SearchNode) + table_.capacity() * 4 +
+         result_.nodes.capacity() * sizeof(SearchNode) + table_.capacity() * 8 +
          open_.size() * sizeof(OpenEntry) + explored_.bytes() +
          result_.expanded.capacity() * 4;
 }
 
 void RegressionSearch::expand(std::uint32_t node) {
-  const TaskAnalysis& analysis = p_.analysis_;
   const SymbolicTask& task = p_.task_;
   ++stamp_;
   facts_scratch_.clear();
@@ -209,35 +256,21 @@ void RegressionSearch::expand(std::uint32_t node) {
       if (seen_stamp_[a] == stamp_) continue;
       seen_stamp_[a] = stamp_;
       const Word* c = cond(node);  // re-read: addNode may have moved the arena
-      const Word* del = &p_.del_bits_[a * w_];
-      if (bits::intersects(del, c, w_)) continue;
+      // Relevant (deletes nothing of c) and not mutex: pairs within c were checked when c was
+      // made, pairs within pre(a) when a was found reachable, so only pre(a) x (c \ add(a)) is
+      // left, and blocked_bits_ holds exactly the facts that would break it.
+      if (bits::intersects(&p_.blocked_bits_[a * w_], c, w_)) {
+        if (!bits::intersects(&p_.del_bits_[a * w_], c, w_)) ++result_.stats.pruned_mutex;
+        continue;
+      }
       const Word* add = &p_.add_bits_[a * w_];
       const Word* pre = &p_.pre_bits_[a * w_];
       Word* child = scratch_.data();
       for (std::size_t i = 0; i < w_; ++i) child[i] = (c[i] & ~add[i]) | pre[i];
-      // Only pairs involving a new precondition fact can be mutex: c itself was consistent.
-      bool unreachable = false, mutex = false;
-      for (FactId q : task.actions[a].pre) {
-        if (bits::test(c, q)) continue;
-        if (!analysis.reachable(q)) {
-          unreachable = true;
-          break;
-        }
-        if (!bits::isSubset(child, analysis.row(q), w_)) mutex = true;
-      }
       const double child_g = g + task.actions[a].cost;
-      if (unreachable) {
-        ++result_.stats.pruned_unreachable;
-        noteFrontier(child, child_g, node, a, model::kNone);
-        continue;
-      }
-      if (mutex) {
-        ++result_.stats.pruned_mutex;
-        continue;
-      }
-      std::uint32_t* slot = findSlot(child);
-      if (*slot != model::kNone) {
-        SearchNode& old = result_.nodes[*slot];
+      Slot slot = findSlot(child);
+      if (!slot.empty()) {
+        SearchNode& old = result_.nodes[slot.node()];
         if (!optimal() || old.g <= child_g) {
           ++result_.stats.pruned_duplicate;
           continue;
@@ -245,17 +278,14 @@ void RegressionSearch::expand(std::uint32_t node) {
         // A cheaper way to an open condition: the old node is superseded (skipped at pop).
         old.status = SearchNode::Status::Superseded;
       }
-      if (options_.subsumption &&
-          explored_.containsSubsetOf(child, optimal() ? child_g : SubsumptionIndex::kAnyCost)) {
-        ++result_.stats.pruned_subsumed;
-        continue;
-      }
-      bool fresh_slot = *slot == model::kNone;
+      // Subsumption is checked when a condition is popped, not here: one query per expansion
+      // instead of one per child, and by then more explored conditions can subsume it.
+      bool fresh_slot = slot.empty();
       std::uint32_t id = addNode(child, child_g, node, a, SearchNode::Status::Open);
-      *slot = id;  // the slot stays valid: the table does not grow until below
+      slot.set(id);  // the slot stays valid: the table does not grow until below
       if (fresh_slot && ++table_used_ * 2 > table_.size()) growTable();
       ++result_.stats.generated;
-      noteFrontier(cond(id), child_g, node, a, id);
+      noteFrontier(cond(id), child_g, id);
       if (bits::isSubset(cond(id), p_.init_bits_.data(), w_)) {
         if (incumbent_ == model::kNone || child_g < result_.nodes[incumbent_].g) incumbent_ = id;
         if (!optimal()) return;
@@ -279,12 +309,15 @@ SearchResult RegressionSearch::run(const Goal& goal) {
   for (FactId f : goal.facts) bits::set(root.data(), f);
   std::uint32_t root_id = addNode(root.data(), 0, model::kNone, model::kNone,
                                   SearchNode::Status::Open);
+  result_.nodes.reserve(4096);
+  result_.conditions.reserve(4096 * w_);
   growTable();
-  *findSlot(cond(root_id)) = root_id;
+  findSlot(cond(root_id)).set(root_id);
   table_used_ = 1;
   auto finish = [&]() {
     for (const Closest& c : closest_) result_.closest.push_back(c.node);
     result_.stats.peak_bytes = std::max(result_.stats.peak_bytes, bytesInUse());
+    result_.stats.index_visits = explored_.visited();
     result_.stats.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(result_);
@@ -292,7 +325,7 @@ SearchResult RegressionSearch::run(const Goal& goal) {
 
   if (!goal.impossible.empty() || !p_.analysis_.consistent(cond(root_id))) {
     result_.nodes[root_id].status = SearchNode::Status::DeadEnd;
-    noteFrontier(cond(root_id), 0, model::kNone, model::kNone, root_id);
+    noteFrontier(cond(root_id), 0, root_id);
     result_.outcome = SearchOutcome::Unsolvable;
     return finish();
   }
@@ -300,7 +333,7 @@ SearchResult RegressionSearch::run(const Goal& goal) {
     finishWithSolution(root_id);
     return finish();
   }
-  noteFrontier(cond(root_id), 0, model::kNone, model::kNone, root_id);
+  noteFrontier(cond(root_id), 0, root_id);
   push(root_id);
   while (!open_.empty()) {
     OpenEntry top = open_.top();
@@ -346,7 +379,7 @@ SearchResult RegressionSearch::run(const Goal& goal) {
 }
 
 SearchResult RegressionPlanner::search(const Goal& goal, const SearchOptions& options) const {
-  RegressionSearch search(*this, options);
+  RegressionSearch search(*this, options, goal);
   return search.run(goal);
 }
 

@@ -41,9 +41,9 @@ struct SearchStatistics {
   std::size_t expanded = 0;
   std::size_t generated = 0;           // children that entered the open list
   std::size_t pruned_mutex = 0;        // child held a mutex pair
-  std::size_t pruned_unreachable = 0;  // child held a relaxed-unreachable fact
   std::size_t pruned_duplicate = 0;    // same condition seen before at no higher cost
   std::size_t pruned_subsumed = 0;     // an explored subset exists (at generation or at pop)
+  std::size_t index_visits = 0;        // subsumption-index nodes looked at
   double seconds = 0;
   std::size_t peak_bytes = 0;
 };
@@ -51,7 +51,7 @@ struct SearchStatistics {
 enum class SearchOutcome : std::uint8_t { Solved, Unsolvable, LimitReached };
 
 struct SearchNode {
-  enum class Status : std::uint8_t { Open, Expanded, Superseded, DeadEnd };
+  enum class Status : std::uint8_t { Open, Expanded, Superseded, DeadEnd };  // DeadEnd: the goal
   double g = 0;                          // cost from this condition to the goal
   std::uint32_t parent = model::kNone;   // the condition this one was regressed from
   GroundActionId action = model::kNone;  // running it here achieves the parent
@@ -69,8 +69,7 @@ struct SearchResult {
   std::vector<Word> conditions;          // node i's condition: words [i * words, (i + 1) * words)
   std::vector<SearchNode> nodes;         // nodes[0] is the goal
   std::vector<std::uint32_t> expanded;   // node ids in expansion order
-  // Frontier conditions with the fewest facts the initial state lacks (dead ends included:
-  // children cut because a fact can never become true), best first.
+  // Frontier conditions (generated ones) with the fewest facts the initial state lacks, best first.
   std::vector<std::uint32_t> closest;
   SearchStatistics stats;
 
@@ -94,6 +93,10 @@ class RegressionPlanner {
   std::size_t words_;
   std::vector<std::vector<GroundActionId>> achievers_;  // per fact: reachable actions adding it
   std::vector<Word> pre_bits_, add_bits_, del_bits_;     // per action
+  // Per action: the facts a condition must not hold for the action to regress it: what it
+  // deletes, and what is mutex with one of its preconditions (unless the action adds it).
+  std::vector<Word> blocked_bits_;
+  std::vector<std::uint32_t> fact_rank_;  // trie order of the subsumption index: rare facts first
   std::vector<Word> init_bits_;
 };
 

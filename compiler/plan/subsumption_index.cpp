@@ -4,9 +4,17 @@
 
 namespace btgc::plan {
 
-SubsumptionIndex::SubsumptionIndex() { nodes_.emplace_back(); }
+SubsumptionIndex::SubsumptionIndex(std::vector<std::uint32_t> rank) : rank_(std::move(rank)) {
+  nodes_.emplace_back();
+}
 
-void SubsumptionIndex::insert(const std::vector<FactId>& facts, double g) {
+void SubsumptionIndex::insert(std::vector<FactId> facts, double g) {
+  if (!rank_.empty())
+    std::sort(facts.begin(), facts.end(), [&](FactId a, FactId b) {
+      return rank_[a] != rank_[b] ? rank_[a] < rank_[b] : a < b;
+    });
+  else
+    std::sort(facts.begin(), facts.end());
   std::uint32_t node = 0;
   nodes_[0].min_g = std::min(nodes_[0].min_g, g);
   for (FactId f : facts) {
@@ -39,6 +47,7 @@ bool SubsumptionIndex::containsSubsetOf(const Word* query, double bound) const {
     for (std::uint32_t child = nodes_[node].first_child; child != kNil;
          child = nodes_[child].next_sibling) {
       const Node& c = nodes_[child];
+      ++visited_;
       if (c.min_g > bound || !bits::test(query, c.fact)) continue;
       if (c.ends && c.end_g <= bound) return true;
       if (c.first_child != kNil) stack_.push_back(child);

@@ -19,16 +19,20 @@ namespace btgc::plan {
 
 class SubsumptionIndex {
  public:
-  SubsumptionIndex();
+  // `rank`: the order in which facts are laid along trie paths (rank[f] < rank[g]: f first).
+  // Rare facts first keeps queries cheap: a query skips at once every branch that starts with a
+  // fact it lacks. Empty: fact id order.
+  explicit SubsumptionIndex(std::vector<std::uint32_t> rank = {});
 
-  // `facts`: ascending. Inserting a set again keeps the smaller g.
-  void insert(const std::vector<FactId>& facts, double g);
+  // Inserting a set again keeps the smaller g.
+  void insert(std::vector<FactId> facts, double g);
   // Whether a stored set S with S ⊆ query and g(S) <= bound exists.
   bool containsSubsetOf(const Word* query, double bound = kAnyCost) const;
 
   std::size_t sets() const { return sets_; }
   std::size_t nodes() const { return nodes_.size(); }
   std::size_t bytes() const { return nodes_.capacity() * sizeof(Node); }
+  std::size_t visited() const { return visited_; }  // trie nodes looked at by all queries
 
   static constexpr double kAnyCost = std::numeric_limits<double>::infinity();
 
@@ -42,9 +46,11 @@ class SubsumptionIndex {
     double end_g = std::numeric_limits<double>::infinity();  // its g
     double min_g = std::numeric_limits<double>::infinity();  // smallest end_g in the subtree
   };
+  std::vector<std::uint32_t> rank_;
   std::vector<Node> nodes_;  // nodes_[0] is the root (the empty prefix)
   std::size_t sets_ = 0;
   mutable std::vector<std::uint32_t> stack_;
+  mutable std::size_t visited_ = 0;
 };
 
 }  // namespace btgc::plan

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Planner benchmark in one command: builds btgc_bench_plan (Release) and runs every section.
+#   bench/plan/run.sh [--only a|b|c|d] [--max-seconds S]     BUILD=dir for another build directory
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${BUILD:-$root/build}"
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" --target btgc_bench_plan -j"${JOBS:-2}" >/dev/null
+"$build/bench/plan/btgc_bench_plan" "$@"
