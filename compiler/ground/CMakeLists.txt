@@ -1,0 +1,27 @@
+# The grounding engine (CABTO): proposal, policy sampling, refinement. Free of physics: trials go
+# through the TrialRunner interface (runtime/trial has the Simbody one).
+if(NOT TARGET btgc_plan)
+  message(STATUS "compiler/ground: btgc_plan does not exist yet; skipped")
+  return()
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(btgc_ground STATIC
+  state.cpp schema.cpp evidence.cpp induce.cpp consistency.cpp policy_sampler.cpp trial_pool.cpp
+  grounding_context.cpp start_states.cpp verifier.cpp refiner.cpp completeness.cpp
+  contextual_proposer.cpp cache.cpp ground.cpp)
+target_link_libraries(btgc_ground PUBLIC btgc_plan btgc_model Threads::Threads
+                                  PRIVATE nlohmann_json::nlohmann_json)
+
+# The symbolic fake world for tests and fast benchmarks.
+add_library(btgc_ground_testing STATIC testing/fake_trial_runner.cpp testing/tabletop_world.cpp)
+target_link_libraries(btgc_ground_testing PUBLIC btgc_ground)
+
+if(TARGET btgc_check)
+  add_executable(btgc_ground_test ground_test_main.cpp testing/ground_test_util.cpp
+    ground_test.cpp)
+  target_link_libraries(btgc_ground_test PRIVATE btgc_ground btgc_ground_testing btgc_check
+                                                 doctest::doctest)
+  target_compile_definitions(btgc_ground_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+  doctest_discover_tests(btgc_ground_test TEST_PREFIX "ground: ")
+endif()

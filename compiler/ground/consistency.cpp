@@ -1,0 +1,79 @@
+#include "compiler/ground/consistency.h"
+
+#include <algorithm>
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::Term;
+
+namespace {
+
+bool hasWildcard(const Literal& l) {
+  return std::any_of(l.args.begin(), l.args.end(),
+                     [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
+}
+
+}  // namespace
+
+std::vector<Atom> groundClause(const model::Domain& domain, const model::TaskSet& set,
+                               const std::vector<Literal>& clause,
+                               const std::vector<model::ObjectIndex>& binding, const State& state,
+                               bool positive_only) {
+  std::vector<Atom> out;
+  for (const Literal& lit : clause) {
+    if (positive_only && lit.negated) continue;
+    if (hasWildcard(lit)) {
+      for (const Atom& a : state.atoms())
+        if (matches(lit, a, binding, domain, set)) out.push_back(a);
+      continue;
+    }
+    if (std::optional<Atom> a = groundLiteral(lit, binding, domain, set)) out.push_back(*a);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
+                   const ActionModel& model, const TrialRecord& record,
+                   const std::vector<bool>& observable) {
+  const model::TaskSet& set = domain.task_sets.at(record.task_set);
+  const TrialResult& r = record.result;
+  auto seen = [&](model::PredicateId p) { return p < observable.size() && observable[p]; };
+  TrialVerdict v;
+  if (!r.realized) return v;
+
+  v.applicable = true;
+  for (const Literal& lit : model.pre) {
+    if (!seen(lit.predicate)) continue;
+    std::optional<Atom> a = groundLiteral(lit, record.binding, domain, set);
+    bool holds = a && r.start.holds(*a);
+    if (holds == lit.negated) v.applicable = false;
+  }
+
+  std::vector<Atom> add = groundClause(domain, set, model.add, record.binding, r.end);
+  // Wildcards delete what held before the action.
+  std::vector<Atom> del = groundClause(domain, set, model.del, record.binding, r.start);
+  std::vector<Atom> pre = groundClause(domain, set, model.pre, record.binding, r.start);
+  auto in = [](const std::vector<Atom>& v, const Atom& a) {
+    return std::binary_search(v.begin(), v.end(), a);
+  };
+  for (const Atom& a : add)
+    if (seen(a.predicate) && !r.end.holds(a)) v.unmet.push_back(toLiteral(a));
+  for (const Atom& a : pre)
+    if (seen(a.predicate) && !in(del, a) && !in(add, a) && !r.end.holds(a))
+      v.unmet.push_back(toLiteral(a));
+  for (const Atom& a : del)
+    if (seen(a.predicate) && !in(add, a) && r.end.holds(a)) v.unmet.push_back(toLiteral(a, true));
+  v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty();
+
+  for (const Atom& a : r.start.atoms())
+    if (seen(a.predicate) && !r.end.holds(a) && !in(del, a)) v.undeclared_deletes.push_back(a);
+  for (const Atom& a : r.end.atoms())
+    if (seen(a.predicate) && !r.start.holds(a) && !in(add, a)) v.undeclared_adds.push_back(a);
+  (void)schema;
+  return v;
+}
+
+}  // namespace btgc::ground

@@ -1,0 +1,37 @@
+// The consistency check of one trial against a candidate model (the paper's Alg. 2 line 9 and
+// its Definition of consistency): started where pre holds, the policy ran through, and the end
+// state contains pre ∪ add \ del and none of del. Other atoms that changed are reported: an atom
+// the model does not delete but the policy made false is a stale belief the planner would rely
+// on (the refiner turns a systematic one into a delete).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/ground/evidence.h"
+#include "compiler/ground/schema.h"
+
+namespace btgc::ground {
+
+struct TrialVerdict {
+  bool applicable = false;  // the sensed start satisfies pre (observable literals)
+  bool consistent = false;  // applicable, the policy ran through, and the end fits
+  std::vector<model::GroundLiteral> unmet;  // expected at the end and not so (negated: del)
+  std::vector<Atom> undeclared_deletes;     // true at the start, false at the end, not in del
+  std::vector<Atom> undeclared_adds;        // false at the start, true at the end, not in add
+};
+
+// `observable`: per predicate, whether trials can check it (sensed, and in the vocabulary for
+// the undeclared-change lists).
+TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
+                   const ActionModel& model, const TrialRecord& record,
+                   const std::vector<bool>& observable);
+
+// The ground instances of a model's clause under a binding (wildcard deletes expanded over the
+// atoms of `state` that match them).
+std::vector<Atom> groundClause(const model::Domain& domain, const model::TaskSet& set,
+                               const std::vector<model::Literal>& clause,
+                               const std::vector<model::ObjectIndex>& binding,
+                               const State& state, bool positive_only = true);
+
+}  // namespace btgc::ground

@@ -1,0 +1,355 @@
+// The contextual proposer: the offline, deterministic ModelProposer.
+//
+// It never enumerates the model space. A schema written out in full is proposed as written. A
+// schema with holes gets its holes from execution evidence: its policy is probed from reachable
+// and random states, and induce() reads the model off the trials (induce.h). The planning
+// contexts of failed tasks then steer further evidence:
+// - a literal no action adds (a missing achiever, an unmet frontier literal): a schema whose
+//   trials made it true is asked to add it (induction focused on those trials); if none did,
+//   targeted trials run each type-compatible schema from starts where the literal is false;
+// - a precondition that blocks an achiever or is never reachable: the schema is tried from
+//   starts where that literal is false and the rest of pre holds; if it stays consistent, the
+//   precondition is dropped.
+// Refinement of failed verifications is the Refiner's (refiner.h).
+#include <algorithm>
+
+#include "compiler/ground/induce.h"
+#include "compiler/ground/proposer.h"
+#include "compiler/ground/start_states.h"
+#include "compiler/ground/verifier.h"
+
+namespace btgc::ground {
+
+using model::GroundLiteral;
+using model::Literal;
+using model::ObjectIndex;
+using model::Term;
+
+namespace {
+
+constexpr std::size_t kProbeTrials = 8;      // first evidence for a schema with holes
+constexpr std::size_t kTargetedTrials = 4;   // per schema and needed literal
+constexpr std::size_t kContextBudget = 24;   // trials per feedback cycle for context work
+
+bool hasWildcard(const Literal& l) {
+  return std::any_of(l.args.begin(), l.args.end(),
+                     [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
+}
+
+class ContextualProposer : public ModelProposer {
+ public:
+  std::string name() const override { return "contextual"; }
+
+  std::size_t propose(GroundingContext& ctx, const PlanCheck* check) override {
+    std::size_t proposed = 0;
+    for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i)
+      proposed += proposeFromEvidence(ctx, i, check == nullptr);
+    if (check) {
+      std::size_t budget = kContextBudget;
+      for (const FailedTask& f : check->failed) {
+        if (ctx.stopRequested()) break;
+        proposed += useContext(ctx, *check, f, budget);
+      }
+    }
+    return proposed;
+  }
+
+  RefinementProposal refine(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
+                            const VerificationOutcome& outcome) override {
+    return ground::refine(ctx, schema, model, outcome);
+  }
+
+ private:
+  // ---- evidence for one schema
+
+  std::size_t effectiveTrials(const GroundingContext& ctx, std::uint32_t schema) const {
+    std::size_t n = 0;
+    for (const LiftedTrial& t : ctx.lifted(schema))
+      if (t.ran() && t.changed()) ++n;
+    return n;
+  }
+
+  // Runs `count` trials of the schema's first template from starts where `holds` holds.
+  std::size_t probe(GroundingContext& ctx, std::uint32_t schema, std::size_t count,
+                    const std::vector<Literal>& holds, const std::vector<ObjectIndex>& partial,
+                    const std::string& purpose) {
+    SchemaState& s = ctx.schemas[schema];
+    if (s.schema.decl.policies.empty()) return 0;
+    model::PolicyId policy = s.schema.decl.policies.front();
+    StartQuery q;
+    q.schema = schema;
+    q.holds = holds;
+    q.partial = partial;
+    q.count = count;
+    std::vector<TrialPlan> plans;
+    for (const Start& st : chooseStarts(ctx, q, ctx.rng)) {
+      TrialPlan p;
+      p.schema = schema;
+      p.task_set = st.task_set;
+      p.binding = st.binding;
+      p.policy = policy;
+      p.hyperparameters = ctx.sampler.evaluations(schema, policy) == 0 && ctx.options.use_execution_contexts
+                              ? ctx.sampler.incumbent(schema, policy)
+                              : ctx.sampler.sample(schema, policy, ctx.rng);
+      p.start = st.literals;
+      p.randomize_others = st.randomize_others;
+      p.purpose = purpose;
+      plans.push_back(std::move(p));
+    }
+    std::vector<std::size_t> ids = ctx.run(plans);
+    for (std::size_t id : ids) {  // an effect is good news for these hyperparameters
+      const TrialRecord& r = ctx.log[id];
+      if (!r.result.realized) continue;
+      bool changed = r.result.start != r.result.end;
+      ctx.sampler.feedback(schema, r.policy, r.hyperparameters,
+                           trialScore(false, r.result.policy_succeeded, 0) + (changed ? 0.5 : 0));
+    }
+    return ids.size();
+  }
+
+  // The model the evidence supports for a schema with holes, extending a derived schema by one
+  // parameter when every effect also touches an object the policy is not given.
+  std::optional<ActionModel> induced(GroundingContext& ctx, std::uint32_t schema,
+                                     const std::vector<Literal>& required, std::string* why) {
+    SchemaState& s = ctx.schemas[schema];
+    for (model::PolicyId policy : s.schema.decl.policies) {
+      InductionOptions opt;
+      opt.required_add = required;
+      Induction ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
+      if (ind.model && s.schema.derived && !s.schema.extended && ind.extension) {
+        ctx.extend(schema, ind.extension->pattern, ind.extension->added);
+        ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
+      }
+      if (!ind.model) {
+        if (why) *why = ind.why;
+        continue;
+      }
+      ActionModel m = *ind.model;
+      if (s.schema.decl.del.hole)  // a change on an unbound object: a stale delete with `_`
+        for (const Pattern& p : ind.unbound_deletes)
+          if (hasWildcard(p)) m.del.push_back(p);
+      canonicalize(m);
+      if (why) *why = "induced from " + std::to_string(ind.focus.size()) + " trials";
+      return m;
+    }
+    return std::nullopt;
+  }
+
+  std::size_t proposeFromEvidence(GroundingContext& ctx, std::uint32_t schema, bool blind) {
+    SchemaState& s = ctx.schemas[schema];
+    if (s.infeasible || s.candidate || s.verified) return 0;
+    if (!s.schema.hasHoles()) return ctx.propose(schema, s.schema.given(), "as written") ? 1 : 0;
+    std::string why;
+    std::optional<ActionModel> m;
+    if (effectiveTrials(ctx, schema) > 0) m = induced(ctx, schema, s.required_add, &why);
+    // No model yet, or (without planning contexts) every earlier one was rejected: more
+    // evidence from new starts, the pre the user wrote holding when there is one.
+    bool stale = m && std::find(s.proposed.begin(), s.proposed.end(), ctx.text(schema, *m)) !=
+                          s.proposed.end();
+    if (!m || (stale && blind)) {
+      std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
+                                                          : s.schema.given().pre;
+      probe(ctx, schema, kProbeTrials, holds, {}, "probe");
+      m = induced(ctx, schema, s.required_add, &why);
+    }
+    if (!m) {
+      s.note = "no model: " + why;
+      return 0;
+    }
+    return ctx.propose(schema, *m, why) ? 1 : 0;
+  }
+
+  // ---- planning contexts
+
+  const ActionModel* currentModel(const GroundingContext& ctx, std::uint32_t schema) const {
+    const SchemaState& s = ctx.schemas[schema];
+    if (s.candidate) return &*s.candidate;
+    if (s.verified) return &s.verified->model;
+    return nullptr;
+  }
+
+  // Binds the literal's parameters to the ground literal's objects; nullopt if types clash.
+  std::optional<std::vector<ObjectIndex>> partialBinding(const GroundingContext& ctx,
+                                                         const model::TaskSet& set,
+                                                         const model::ActionSchema& decl,
+                                                         const Literal& lifted,
+                                                         const GroundLiteral& ground) const {
+    std::vector<ObjectIndex> partial(decl.params.size(), model::kNone);
+    for (std::size_t k = 0; k < lifted.args.size(); ++k) {
+      const Term& t = lifted.args[k];
+      if (t.kind != Term::Kind::Param) return std::nullopt;
+      ObjectIndex o = ground.args[k];
+      if (!ctx.domain.isSubtype(set.objects[o].type, decl.params[t.param].type.object_type))
+        return std::nullopt;
+      if (partial[t.param] != model::kNone && partial[t.param] != o) return std::nullopt;
+      partial[t.param] = o;
+    }
+    return partial;
+  }
+
+  // Some schema should add `needed`.
+  std::size_t seekAchiever(GroundingContext& ctx, std::uint32_t task_set, const GroundLiteral& needed,
+                           std::size_t& budget) {
+    const model::TaskSet& set = ctx.taskSet(task_set);
+    struct Option {
+      std::uint32_t schema;
+      Literal lifted;
+      std::vector<ObjectIndex> partial;
+    };
+    std::vector<Option> options;
+    for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
+      const SchemaState& s = ctx.schemas[i];
+      if (s.infeasible) continue;
+      for (const Literal& l : s.space.literals) {
+        if (l.predicate != needed.predicate) continue;
+        if (auto partial = partialBinding(ctx, set, s.schema.decl, l, needed))
+          options.push_back({i, l, *partial});
+      }
+    }
+    // First a schema whose trials already made the literal true.
+    for (const Option& o : options) {
+      SchemaState& s = ctx.schemas[o.schema];
+      if (contains(s.required_add, o.lifted)) continue;
+      std::optional<std::size_t> index = indexOf(s.space, o.lifted);
+      bool seen = false;
+      for (const LiftedTrial& t : ctx.lifted(o.schema))
+        seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+      if (!seen) continue;
+      if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
+    }
+    // Then experiments: each candidate schema from starts where the literal is false.
+    std::size_t proposed = 0;
+    for (const Option& o : options) {
+      if (budget < kTargetedTrials || ctx.stopRequested()) break;
+      SchemaState& s = ctx.schemas[o.schema];
+      if (contains(s.required_add, o.lifted)) continue;
+      Literal absent = o.lifted;
+      absent.negated = true;
+      std::vector<Literal> holds{absent};
+      if (!s.schema.decl.pre.hole)
+        for (const Literal& l : s.schema.given().pre) holds.push_back(l);
+      budget -= probe(ctx, o.schema, kTargetedTrials, holds, o.partial,
+                      "achieve " + ctx.domain.toString(needed, set));
+      std::optional<std::size_t> index = indexOf(s.space, o.lifted);
+      bool seen = false;
+      for (const LiftedTrial& t : ctx.lifted(o.schema))
+        seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+      if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
+    }
+    return proposed;
+  }
+
+  std::size_t requireAdd(GroundingContext& ctx, std::uint32_t schema, const Literal& lifted,
+                         const GroundLiteral& needed, const model::TaskSet& set) {
+    SchemaState& s = ctx.schemas[schema];
+    std::vector<Literal> required = s.required_add;
+    required.push_back(lifted);
+    std::string why;
+    std::optional<ActionModel> m;
+    if (s.schema.hasHoles()) {
+      m = induced(ctx, schema, required, &why);
+    } else {
+      // A written model that lacks an effect its policy has: add it, if the trials agree.
+      const ActionModel* current = currentModel(ctx, schema);
+      if (!current) return 0;
+      Schema as_hole = s.schema;
+      as_hole.decl.add.hole = true;
+      InductionOptions opt;
+      opt.required_add = required;
+      Induction ind = induce(ctx.domain, as_hole, s.space, ctx.lifted(schema), opt);
+      if (!ind.model) return 0;
+      m = *current;
+      m->add = ind.model->add;
+      canonicalize(*m);
+      why = "planning needs " + ctx.domain.toString(needed, set);
+      ctx.refinements.push_back({s.schema.name(ctx.domain), "added add effect",
+                                 literalText(ctx.domain, s.schema.decl, lifted),
+                                 "a task needs " + ctx.domain.toString(needed, set) +
+                                     " and the policy made it true in its trials",
+                                 ctx.cycle});
+    }
+    if (!m) return 0;
+    s.required_add = required;
+    if (!ctx.propose(schema, *m, "planning needs " + ctx.domain.toString(needed, set))) return 0;
+    return 1;
+  }
+
+  // Tries the action without one precondition.
+  std::size_t relax(GroundingContext& ctx, const PlanCheck& check, const plan::ActionInstance& a,
+                    const GroundLiteral& blocking, std::uint32_t task_set, std::size_t& budget) {
+    if (a.action >= check.action_schema.size() || budget < kTargetedTrials) return 0;
+    std::uint32_t schema = check.action_schema[a.action];
+    SchemaState& s = ctx.schemas[schema];
+    const ActionModel* current = currentModel(ctx, schema);
+    if (!current) return 0;
+    const model::TaskSet& set = ctx.taskSet(task_set);
+    // The precondition literal that grounds to the blocking one under the action's binding.
+    std::optional<Literal> pre;
+    for (const Literal& l : current->pre) {
+      std::optional<Atom> g = groundLiteral(l, a.args, ctx.domain, set);
+      if (g && *g == toAtom(blocking) && l.negated == blocking.negated) pre = l;
+    }
+    if (!pre) return 0;
+    ActionModel relaxed = *current;
+    relaxed.pre.erase(std::remove_if(relaxed.pre.begin(), relaxed.pre.end(),
+                                     [&](const Literal& l) { return sameLiteral(l, *pre); }),
+                      relaxed.pre.end());
+    std::string text = literalText(ctx.domain, s.schema.decl, *pre);
+    if (std::find(s.rejected.begin(), s.rejected.end(), ctx.text(schema, relaxed)) != s.rejected.end())
+      return 0;
+    std::vector<Literal> holds = relaxed.pre;
+    Literal opposite = *pre;
+    opposite.negated = !opposite.negated;
+    holds.push_back(opposite);
+    std::size_t before = s.trials.size();
+    budget -= probe(ctx, schema, kTargetedTrials, holds, {}, "relax " + text);
+    std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
+    std::size_t applicable = 0, consistent = 0;
+    for (const JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids)) {
+      if (!j.verdict.applicable) continue;
+      ++applicable;
+      consistent += j.verdict.consistent;
+    }
+    if (applicable == 0 || double(consistent) < ctx.options.min_success_rate * double(applicable)) {
+      s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
+               std::to_string(applicable) + " trials without it";
+      return 0;
+    }
+    ctx.refinements.push_back({s.schema.name(ctx.domain), "dropped precondition", text,
+                               s.schema.name(ctx.domain) + " ended consistent in " +
+                                   std::to_string(consistent) + "/" + std::to_string(applicable) +
+                                   " trials started where " + text + " did not hold",
+                               ctx.cycle});
+    return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
+  }
+
+  std::size_t useContext(GroundingContext& ctx, const PlanCheck& check, const FailedTask& f,
+                         std::size_t& budget) {
+    std::size_t proposed = 0;
+    std::vector<GroundLiteral> needed;
+    for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
+    for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);
+    for (const GroundLiteral& g : needed) {
+      if (g.negated) continue;
+      proposed += seekAchiever(ctx, f.task_set, g, budget);
+    }
+    for (const plan::MissingAchiever& m : f.context.missing_achievers)
+      for (const plan::BlockedAchiever& b : m.blocked_achievers)
+        proposed += relax(ctx, check, b.action, b.blocking, f.task_set, budget);
+    for (const plan::UnreachablePrecondition& u : f.context.unreachable_preconditions)
+      proposed += relax(ctx, check, u.action, u.literal, f.task_set, budget);
+    // The closest frontier: its unmet literals that no proposal covered yet.
+    if (proposed == 0 && !f.context.closest.empty())
+      for (const GroundLiteral& g : f.context.closest.front().unmet)
+        if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget);
+    return proposed;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ModelProposer> makeContextualProposer() {
+  return std::make_unique<ContextualProposer>();
+}
+
+}  // namespace btgc::ground

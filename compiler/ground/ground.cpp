@@ -1,0 +1,278 @@
+// The CABTO loop (Alg. 2): propose -> plan with the candidates -> verify each candidate with
+// trials -> refine the ones no policy matched -> plan with the verified actions -> repeat with
+// the planning contexts of the tasks that still fail.
+#include "compiler/ground/ground.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "compiler/ground/cache.h"
+#include "compiler/ground/completeness.h"
+#include "compiler/ground/grounding_context.h"
+#include "compiler/ground/proposer.h"
+#include "compiler/ground/verifier.h"
+
+namespace btgc::ground {
+
+const char* actionStatusName(ActionStatus status) {
+  switch (status) {
+    case ActionStatus::Verified: return "verified";
+    case ActionStatus::Unverified: return "unverified";
+    case ActionStatus::Infeasible: return "infeasible";
+    case ActionStatus::Unused: return "unused";
+  }
+  return "?";
+}
+
+double GroundResult::asr() const {
+  if (tasks.empty()) return 0;
+  std::size_t planned = 0;
+  for (const TaskOutcome& t : tasks) planned += t.planned;
+  return double(planned) / double(tasks.size());
+}
+
+namespace {
+
+TrialStats statsOf(const GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
+                   model::PolicyId policy) {
+  TrialStats st;
+  std::vector<std::size_t> ids;
+  for (std::size_t id : ctx.schemas[schema].trials)
+    if (policy == model::kNone || ctx.log[id].policy == policy) ids.push_back(id);
+  for (const JudgedTrial& j : judgeTrials(ctx, schema, model, ids)) {
+    ++st.trials;
+    const TrialResult& r = j.record->result;
+    if (!r.realized) {
+      ++st.unrealized;
+      continue;
+    }
+    if (!r.policy_succeeded) ++st.policy_failures;
+    if (!j.verdict.applicable) continue;
+    ++st.applicable;
+    st.consistent += j.verdict.consistent;
+  }
+  return st;
+}
+
+// The declared initial state as the world has it: differences are reported, not fatal.
+void senseInitialStates(GroundingContext& ctx) {
+  for (std::uint32_t t = 0; t < ctx.domain.task_sets.size(); ++t) {
+    const model::TaskSet& set = ctx.taskSet(t);
+    TrialRequest r;
+    r.task_set = t;
+    r.action = "sense the initial state";
+    r.randomize_others = false;
+    for (model::PredicateId p = 0; p < ctx.vocabulary.size(); ++p)
+      if (ctx.vocabulary[p]) r.closed.push_back(p);
+    State declared = initialState(set);
+    for (const Atom& a : declared.atoms())
+      if (ctx.observable[a.predicate]) r.start.push_back(toLiteral(a));
+    r.seed = ctx.options.seed;
+    TrialResult result;
+    try {
+      result = ctx.runner.run(r);
+    } catch (const std::exception& e) {
+      result.problems.push_back(e.what());
+    }
+    std::string name = ctx.domain.nameOf(set.name);
+    if (!result.realized) {
+      std::string why = result.problems.empty() ? "" : ": " + result.problems.front();
+      ctx.notes.push_back("task set " + name + ": the declared initial state could not be set up in the world" + why);
+      continue;
+    }
+    auto relevant = [&](model::PredicateId p) { return ctx.vocabulary[p]; };
+    State sensed = result.start.filtered(relevant);
+    State wanted = declared.filtered([&](model::PredicateId p) { return ctx.observable[p] && ctx.vocabulary[p]; });
+    for (const Atom& a : wanted.atoms())
+      if (!sensed.holds(a))
+        ctx.notes.push_back("task set " + name + ": init declares " + atomText(ctx.domain, set, a) +
+                            ", but the world senses it false");
+    for (const Atom& a : sensed.atoms())
+      if (!wanted.holds(a))
+        ctx.notes.push_back("task set " + name + ": the world senses " + atomText(ctx.domain, set, a) +
+                            ", which init does not declare");
+    ctx.addPool(t, result.start, "sensed initial state", true);
+  }
+}
+
+void restoreFromCache(GroundingContext& ctx, VerifiedCache* cache) {
+  for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
+    SchemaState& s = ctx.schemas[i];
+    s.cache_key = cacheKey(ctx, i);
+    if (!cache) continue;
+    std::optional<CachedAction> hit = cache->find(s.cache_key, ctx.domain, s.schema);
+    if (!hit) {
+      ++cache->misses;
+      continue;
+    }
+    ++cache->hits;
+    if (s.schema.derived && hit->params.size() == s.schema.decl.params.size() + 1) {
+      s.schema.decl.params = hit->params;
+      s.schema.extended = true;
+      ctx.refresh(i);
+    } else if (hit->params.size() != s.schema.decl.params.size()) {
+      continue;
+    }
+    s.verified = hit->verified;
+    s.proposed.push_back(ctx.text(i, hit->verified.model));
+    ++ctx.candidates_verified;
+  }
+}
+
+void storeInCache(GroundingContext& ctx, VerifiedCache* cache, std::uint32_t schema) {
+  if (!cache) return;
+  SchemaState& s = ctx.schemas[schema];
+  if (!s.verified || s.verified->from_cache) return;
+  CachedAction a;
+  a.params = s.schema.decl.params;
+  a.verified = *s.verified;
+  a.stats = statsOf(ctx, schema, s.verified->model, s.verified->policy);
+  cache->put(s.cache_key, ctx.domain, s.schema, a);
+}
+
+// Phase 2 and 3 for every candidate: policy sampling, and refinement when it fails.
+void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCache* cache) {
+  for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i) {
+    SchemaState& s = ctx.schemas[i];
+    while (s.candidate && !ctx.stopRequested()) {
+      ActionModel m = *s.candidate;
+      if (s.verified && s.verified->model == m) {
+        s.candidate.reset();
+        break;
+      }
+      ctx.report("sample", s.schema.name(ctx.domain) + ": " + ctx.text(i, m));
+      VerificationOutcome out = verify(ctx, i, m);
+      if (out.verified) {
+        std::optional<Verified> previous = s.verified;
+        s.verified = Verified{m, out.policy, out.hyperparameters, false};
+        s.candidate.reset();
+        if (previous) {  // a replacement must not plan fewer tasks than the model it replaces
+          std::size_t with_new = planAll(ctx, ModelSet::Verified).solved;
+          std::swap(s.verified, previous);
+          std::size_t with_old = planAll(ctx, ModelSet::Verified).solved;
+          if (with_new >= with_old) std::swap(s.verified, previous);
+        }
+        ++ctx.candidates_verified;
+        storeInCache(ctx, cache, i);
+        break;
+      }
+      s.rejected.push_back(ctx.text(i, m));
+      s.note = out.why;
+      if (ctx.stopRequested()) break;
+      if (s.refinements >= ctx.options.max_refinements) {
+        s.candidate.reset();
+        break;
+      }
+      ++s.refinements;
+      ctx.report("refine", s.schema.name(ctx.domain) + ": " + out.why);
+      RefinementProposal r = proposer.refine(ctx, i, m, out);
+      if (r.model && ctx.propose(i, *r.model, "refined")) {
+        for (Refinement& c : r.changes) ctx.refinements.push_back(std::move(c));
+        continue;
+      }
+      s.candidate.reset();
+      if (!r.why.empty()) s.note = r.why;
+      if (r.infeasible && !s.verified) s.infeasible = true;
+    }
+  }
+}
+
+}  // namespace
+
+GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const GroundOptions& options,
+                    ProgressSink* progress, VerifiedCache* cache) {
+  GroundingContext ctx(domain, runner, options, progress);
+  if (options.proposer == ProposerKind::Llm)
+    throw std::invalid_argument("the llm proposer is not available in this build yet");
+  std::unique_ptr<ModelProposer> proposer = makeContextualProposer();
+  restoreFromCache(ctx, cache);
+  ctx.report("sense", "initial states");
+  senseInitialStates(ctx);
+
+  GroundResult result;
+  std::optional<PlanCheck> last;  // the planning contexts of the previous cycle
+  PlanCheck final_check;
+  for (ctx.cycle = 0;; ++ctx.cycle) {
+    const std::size_t verified_before = ctx.candidates_verified;
+    const std::size_t proposed_before = ctx.candidates_proposed;
+    // ---- phase 1: propose until the candidates plan every task (or nothing new comes)
+    std::optional<PlanCheck> contexts;
+    if (options.use_planning_contexts && last) contexts = last;
+    for (int round = 0; round < 3 && !ctx.stopRequested(); ++round) {
+      ctx.report("propose", "");
+      std::size_t n = proposer->propose(ctx, contexts ? &*contexts : nullptr);
+      ctx.report("plan", "with the candidates");
+      PlanCheck with_candidates = planAll(ctx, ModelSet::WithCandidates);
+      if (with_candidates.all() || n == 0) break;
+      if (options.use_planning_contexts) contexts = std::move(with_candidates);
+    }
+    // ---- phases 2 and 3
+    verifyCandidates(ctx, *proposer, cache);
+    ctx.report("plan", "with the verified actions");
+    final_check = planAll(ctx, ModelSet::Verified);
+    if (final_check.all()) break;
+    if (ctx.stopRequested()) {
+      result.stopped_by = ctx.stopReason();
+      break;
+    }
+    bool progressed = ctx.candidates_verified > verified_before ||
+                      ctx.candidates_proposed > proposed_before;
+    if (ctx.cycle >= options.max_feedback_cycles || (!progressed && ctx.cycle > 0)) {
+      result.stopped_by = "exhausted";
+      break;
+    }
+    last = final_check;
+  }
+  if (result.stopped_by.empty() && ctx.stopRequested() && !final_check.all())
+    result.stopped_by = ctx.stopReason();
+
+  // ---- the result
+  result.domain = buildDomain(ctx, ModelSet::Verified);
+  result.tasks = final_check.tasks;
+  result.complete = final_check.all();
+  result.interrupted = result.stopped_by == "budget" || result.stopped_by == "interrupt";
+  result.feedback_cycles = ctx.cycle;
+  result.candidates_proposed = ctx.candidates_proposed;
+  result.candidates_verified = ctx.candidates_verified;
+  result.trials = ctx.log.size();
+  result.refinements = ctx.refinements;
+  result.notes = ctx.notes;
+  bool consistent = true;
+  for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
+    const SchemaState& s = ctx.schemas[i];
+    GroundedAction a;
+    a.schema = s.schema;
+    a.cache_key = s.cache_key;
+    a.note = s.note;
+    result.model_space_log2 +=
+        3.0 * double(s.space.literals.size()) + double(s.space.wildcards.size());
+    if (s.verified) {
+      a.status = ActionStatus::Verified;
+      a.model = s.verified->model;
+      a.policy = s.verified->policy;
+      a.hyperparameters = s.verified->hyperparameters;
+      a.from_cache = s.verified->from_cache;
+      a.stats = a.from_cache ? TrialStats{} : statsOf(ctx, i, a.model, a.policy);
+      if (a.from_cache && cache)
+        if (auto hit = cache->find(s.cache_key, ctx.domain, s.schema)) a.stats = hit->stats;
+      if (!a.from_cache && a.stats.applicable > 0 &&
+          a.stats.rate() < options.min_success_rate * 0.5)
+        consistent = false;
+    } else {
+      a.status = s.infeasible ? ActionStatus::Infeasible : ActionStatus::Unverified;
+      if (s.candidate) a.model = *s.candidate;
+      else if (!s.schema.hasHoles()) a.model = s.schema.given();
+    }
+    for (model::PolicyId p : s.schema.decl.policies)
+      a.per_policy.push_back({ctx.domain.nameOf(ctx.domain.policies[p].name),
+                              statsOf(ctx, i, a.model, p)});
+    result.actions.push_back(std::move(a));
+  }
+  result.consistent = consistent;
+  result.seconds = ctx.elapsed();
+  ctx.report("done", result.complete ? "complete" : "incomplete");
+  return result;
+}
+
+}  // namespace btgc::ground

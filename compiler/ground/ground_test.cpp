@@ -1,0 +1,130 @@
+// Ground() end to end against the symbolic tabletop: holes, defects and bare domains.
+#include "compiler/ground/ground.h"
+
+#include <doctest/doctest.h>
+
+#include "compiler/ground/testing/ground_test_util.h"
+#include "compiler/ground/testing/tabletop_world.h"
+
+namespace btgc::ground {
+namespace {
+
+using testing::blocksWith;
+using testing::checkText;
+using testing::coverWith;
+using testing::FakeTrialRunner;
+using testing::TabletopWorld;
+
+const GroundedAction& action(const GroundResult& r, const model::Domain& d, const std::string& name) {
+  for (const GroundedAction& a : r.actions)
+    if (a.schema.name(d) == name) return a;
+  FAIL("no action " << name);
+  return r.actions.front();
+}
+
+std::string text(const GroundResult& r, const GroundedAction& a) {
+  return modelText(*r.domain, a.schema.decl, a.model);
+}
+
+GroundResult groundFake(const model::Domain& d, GroundOptions options = {},
+                        testing::TabletopRules rules = {}) {
+  TabletopWorld world(d, rules);
+  FakeTrialRunner runner(world);
+  return Ground(d, runner, options);
+}
+
+const char* kBlocksHoles = R"(
+action Pick(r: arm, x: block, s: surface) { pre: ?; add: ?; del: ?; policy: top_grasp; }
+action Stack(r: arm, x: block, s: block) { pre: ?; add: ?; del: ?; policy: place_on; }
+)";
+
+TEST_CASE("Blocks with every clause a hole grounds to a complete system") {
+  auto d = checkText(blocksWith(kBlocksHoles));
+  GroundResult r = groundFake(*d);
+  for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
+  CHECK(r.complete);
+  CHECK(r.consistent);
+  CHECK(r.asr() == 1.0);
+  const GroundedAction& pick = action(r, *d, "Pick");
+  const GroundedAction& stack = action(r, *d, "Stack");
+  CHECK(pick.status == ActionStatus::Verified);
+  CHECK(stack.status == ActionStatus::Verified);
+  INFO(text(r, pick));
+  INFO(text(r, stack));
+  CHECK(contains(pick.model.add, pick.model.add.front()));
+  // What the physics says: grasping needs a clear block and an empty hand; stacking needs the
+  // block held and the target clear.
+  CHECK(text(r, pick).find("Clear(x)") != std::string::npos);
+  CHECK(text(r, pick).find("HandEmpty(r)") != std::string::npos);
+  CHECK(text(r, stack).find("On(x, s)") != std::string::npos);
+  CHECK(text(r, pick).find("On(x, s)") != std::string::npos);
+  CHECK(text(r, pick).find("_") == std::string::npos);
+  CHECK(text(r, stack).find("Clear(s)") != std::string::npos);
+  CHECK(r.candidates_proposed >= 2);
+  CHECK(r.candidates_verified >= 2);
+}
+
+TEST_CASE("grounding is reproducible from the seed and independent of --jobs") {
+  auto d = checkText(blocksWith(kBlocksHoles));
+  GroundOptions one;
+  one.seed = 7;
+  GroundOptions two = one;
+  two.jobs = 2;
+  GroundResult a = groundFake(*d, one), b = groundFake(*d, two);
+  REQUIRE(a.actions.size() == b.actions.size());
+  for (std::size_t i = 0; i < a.actions.size(); ++i) {
+    CHECK(text(a, a.actions[i]) == text(b, b.actions[i]));
+    CHECK(a.actions[i].stats.trials == b.actions[i].stats.trials);
+  }
+  CHECK(a.trials == b.trials);
+}
+
+TEST_CASE("Cover with holes grounds") {
+  auto d = checkText(coverWith(R"(
+action Pick(r: arm, x: block, s: surface) { pre: ?; add: ?; del: ?; policy: top_grasp; }
+action PutAt(r: arm, x: block, s: place) { pre: ?; add: ?; del: ?; policy: place_on; }
+)"));
+  GroundResult r = groundFake(*d);
+  for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
+  CHECK(r.complete);
+}
+
+TEST_CASE("a missing precondition is repaired from execution evidence") {
+  auto d = checkText(blocksWith(R"(
+action Pick(r: arm, x: block, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Stack(r: arm, x: block, s: block) {
+  pre: Holding(r, x);
+  add: On(x, s), HandEmpty(r);
+  del: Holding(r, x), Clear(s);
+  policy: place_on;
+}
+)"));
+  GroundResult r = groundFake(*d);
+  CHECK(r.complete);
+  const GroundedAction& stack = action(r, *d, "Stack");
+  CHECK(stack.status == ActionStatus::Verified);
+  CHECK(text(r, stack).find("Clear(s)") != std::string::npos);
+  bool reported = false;
+  for (const Refinement& ref : r.refinements) {
+    INFO(ref.action << " " << ref.kind << " " << ref.change << ": " << ref.evidence);
+    reported = reported || (ref.action == "Stack" && ref.kind == "added precondition" &&
+                            ref.change == "Clear(s)");
+  }
+  CHECK(reported);
+}
+
+TEST_CASE("a domain without action models grounds from its policy templates") {
+  auto d = checkText(blocksWith(""));
+  GroundResult r = groundFake(*d);
+  for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
+  for (const GroundedAction& a : r.actions) INFO(a.schema.name(*r.domain) << ": " << text(r, a) << " " << a.note);
+  CHECK(r.complete);
+}
+
+}  // namespace
+}  // namespace btgc::ground

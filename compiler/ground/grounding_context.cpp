@@ -1,0 +1,256 @@
+#include "compiler/ground/grounding_context.h"
+
+#include <algorithm>
+
+#include "compiler/ground/trial_pool.h"
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::ObjectIndex;
+using model::Term;
+
+namespace {
+
+void mark(std::vector<bool>& used, const std::vector<Literal>& literals) {
+  for (const Literal& l : literals)
+    if (l.predicate < used.size()) used[l.predicate] = true;
+}
+
+}  // namespace
+
+GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunner& trial_runner,
+                                   const GroundOptions& ground_options, ProgressSink* progress)
+    : input(input_domain),
+      domain(input_domain),
+      runner(trial_runner),
+      options(ground_options),
+      progress_sink(progress),
+      sampler(input_domain, SamplerOptions{ground_options.use_execution_contexts}),
+      rng(ground_options.seed),
+      start_(std::chrono::steady_clock::now()) {
+  const std::size_t n = domain.predicates.size();
+  observable.assign(n, false);
+  for (model::PredicateId p = 0; p < n; ++p) observable[p] = runner.senses(p);
+  // The vocabulary starts with what the task sets and the written models talk about; a
+  // predicate the author never mentions joins it once a trial changes one of its atoms.
+  std::vector<bool> used(n, false);
+  for (const model::TaskSet& set : domain.task_sets) {
+    for (const model::GroundLiteral& l : set.init) used[l.predicate] = true;
+    for (const model::Task& t : set.tasks)
+      for (const model::GroundLiteral& l : t.goal) used[l.predicate] = true;
+  }
+  for (const model::ActionSchema& a : domain.actions) {
+    mark(used, a.pre.literals);
+    mark(used, a.add.literals);
+    mark(used, a.del.literals);
+  }
+  vocabulary.assign(n, false);
+  for (model::PredicateId p = 0; p < n; ++p) vocabulary[p] = observable[p] && used[p];
+
+  for (Schema& s : schemasOf(domain)) {
+    SchemaState state;
+    state.schema = std::move(s);
+    schemas.push_back(std::move(state));
+  }
+  per_schema_counter_.assign(schemas.size(), 0);
+  for (std::uint32_t i = 0; i < schemas.size(); ++i) refresh(i);
+  for (std::uint32_t t = 0; t < domain.task_sets.size(); ++t)
+    addPool(t, initialState(domain.task_sets[t]), "init", false);
+}
+
+void GroundingContext::refresh(std::uint32_t schema) {
+  schemas[schema].space = literalSpace(domain, schemas[schema].schema.decl, vocabulary);
+}
+
+std::string GroundingContext::text(std::uint32_t schema, const ActionModel& model) const {
+  return modelText(domain, schemas[schema].schema.decl, model);
+}
+
+void GroundingContext::addPool(std::uint32_t task_set, const State& state, std::string origin,
+                               bool sensed) {
+  for (const PoolState& p : pool)
+    if (p.task_set == task_set && p.state == state) return;
+  pool.push_back(PoolState{task_set, state, std::move(origin), sensed});
+}
+
+void GroundingContext::noteVocabulary(const TrialRecord& record) {
+  const TrialResult& r = record.result;
+  bool changed = false;
+  auto note = [&](const Atom& a) {
+    if (a.predicate < vocabulary.size() && observable[a.predicate] && !vocabulary[a.predicate]) {
+      vocabulary[a.predicate] = true;
+      changed = true;
+    }
+  };
+  for (const Atom& a : r.start.atoms())
+    if (!r.end.holds(a)) note(a);
+  for (const Atom& a : r.end.atoms())
+    if (!r.start.holds(a)) note(a);
+  if (changed)
+    for (std::uint32_t i = 0; i < schemas.size(); ++i) refresh(i);
+}
+
+std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& plans) {
+  std::vector<TrialRequest> requests;
+  std::vector<model::PredicateId> closed;
+  for (model::PredicateId p = 0; p < vocabulary.size(); ++p)
+    if (vocabulary[p]) closed.push_back(p);
+  for (const TrialPlan& plan : plans) {
+    const SchemaState& s = schemas.at(plan.schema);
+    const model::TaskSet& set = taskSet(plan.task_set);
+    TrialRequest r;
+    r.task_set = plan.task_set;
+    r.action = bindingText(domain, set, s.schema.decl, plan.binding);
+    if (s.candidate) r.model = text(plan.schema, *s.candidate);
+    r.policy = plan.policy;
+    if (plan.policy != model::kNone)
+      r.objects = policyObjects(domain, s.schema.decl, plan.policy, plan.binding).value_or(
+          std::vector<ObjectIndex>{});
+    r.hyperparameters = plan.hyperparameters;
+    r.start = plan.start;
+    r.randomize_others = plan.randomize_others;
+    r.closed = closed;
+    r.seed = trialSeed(options.seed, hashText(s.schema.name(domain)),
+                       per_schema_counter_[plan.schema]++);
+    requests.push_back(std::move(r));
+  }
+  std::atomic<bool> never{false};
+  TrialPoolOptions pool_options{options.jobs, options.stop ? options.stop : &never};
+  std::vector<TrialResult> results = runTrials(runner, requests, pool_options);
+
+  std::vector<std::size_t> ids;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    TrialRecord rec;
+    rec.id = log.size();
+    rec.schema = plans[i].schema;
+    rec.task_set = plans[i].task_set;
+    rec.binding = plans[i].binding;
+    rec.policy = plans[i].policy;
+    rec.hyperparameters = plans[i].hyperparameters;
+    rec.purpose = plans[i].purpose;
+    rec.seed = requests[i].seed;
+    rec.result = std::move(results[i]);
+    log.push_back(std::move(rec));
+    const TrialRecord& stored = log.back();
+    schemas[stored.schema].trials.push_back(stored.id);
+    ids.push_back(stored.id);
+    if (stored.result.realized) {
+      noteVocabulary(stored);
+      addPool(stored.task_set, stored.result.start, "start of trial " + std::to_string(stored.id),
+              true);
+      addPool(stored.task_set, stored.result.end, "end of trial " + std::to_string(stored.id),
+              true);
+    }
+  }
+  report("sample", plans.empty() ? "" : plans.front().purpose);
+  return ids;
+}
+
+std::vector<LiftedTrial> GroundingContext::lifted(std::uint32_t schema,
+                                                  model::PolicyId policy) const {
+  const SchemaState& s = schemas.at(schema);
+  std::vector<LiftedTrial> out;
+  for (std::size_t id : s.trials) {
+    const TrialRecord& r = log[id];
+    if (policy != model::kNone && r.policy != policy) continue;
+    if (!r.result.realized || r.policy == model::kNone) continue;
+    out.push_back(lift(domain, s.schema.decl, s.space, r, vocabulary));
+  }
+  return out;
+}
+
+bool GroundingContext::propose(std::uint32_t schema, const ActionModel& model,
+                               const std::string& why) {
+  SchemaState& s = schemas.at(schema);
+  std::string t = text(schema, model);
+  if (std::find(s.proposed.begin(), s.proposed.end(), t) != s.proposed.end()) return false;
+  s.proposed.push_back(t);
+  s.candidate = model;
+  ++candidates_proposed;
+  report("propose", s.schema.name(domain) + " " + t + (why.empty() ? "" : " (" + why + ")"));
+  return true;
+}
+
+void GroundingContext::extend(std::uint32_t schema, const Pattern& pattern, bool added) {
+  SchemaState& s = schemas.at(schema);
+  std::size_t position = 0;
+  for (std::size_t i = 0; i < pattern.args.size(); ++i)
+    if (pattern.args[i].kind == Term::Kind::Wildcard) position = i;
+  const model::Predicate& pred = domain.predicates.at(pattern.predicate);
+  model::Parameter param = pred.params.at(position);
+  std::string name = domain.nameOf(param.name);
+  auto taken = [&](const std::string& n) {
+    return std::any_of(s.schema.decl.params.begin(), s.schema.decl.params.end(),
+                       [&](const model::Parameter& p) { return domain.nameOf(p.name) == n; });
+  };
+  for (int k = 2; taken(name); ++k) name = domain.nameOf(param.name) + std::to_string(k);
+  param.name = domain.symbols.intern(name);
+  param.span = {};
+  s.schema.decl.params.push_back(param);
+  s.schema.extended = true;
+  const auto index = static_cast<std::uint32_t>(s.schema.decl.params.size() - 1);
+  // The new parameter is the object the pattern's change was about in each trial.
+  for (std::size_t id : s.trials) {
+    TrialRecord& r = log[id];
+    const model::TaskSet& set = taskSet(r.task_set);
+    ObjectIndex chosen = model::kNone;
+    auto consider = [&](const State& where, const State& other, bool need_change) {
+      for (const Atom& a : where.atoms()) {
+        if (chosen != model::kNone) return;
+        if (!matches(pattern, a, r.binding, domain, set)) continue;
+        if (need_change && other.holds(a)) continue;
+        ObjectIndex o = a.args[position];
+        if (std::find(r.binding.begin(), r.binding.end(), o) == r.binding.end()) chosen = o;
+      }
+    };
+    const State& before = r.result.start;
+    const State& after = r.result.end;
+    if (added) {
+      consider(after, before, true);
+      consider(after, before, false);
+    } else {
+      consider(before, after, true);
+      consider(before, after, false);
+    }
+    r.binding.push_back(chosen);
+  }
+  refresh(schema);
+  Refinement note{s.schema.name(domain), "added parameter",
+                  name + ": " + domain.nameOf(domain.types[param.type.object_type].name),
+                  "every trial that changed anything also " +
+                      std::string(added ? "made true " : "made false ") +
+                      literalText(domain, s.schema.decl, pattern) +
+                      " for an object the policy is not given",
+                  cycle};
+  refinements.push_back(note);
+  (void)index;
+}
+
+bool GroundingContext::stopRequested() const { return !stopReason().empty(); }
+
+std::string GroundingContext::stopReason() const {
+  if (options.stop && options.stop->load()) return "interrupt";
+  if (options.budget_seconds > 0 && elapsed() > options.budget_seconds) return "budget";
+  return "";
+}
+
+double GroundingContext::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void GroundingContext::report(const std::string& phase, const std::string& detail) {
+  if (!progress_sink) return;
+  Progress p;
+  p.phase = phase;
+  p.detail = detail;
+  p.cycle = cycle;
+  p.candidates = candidates_proposed;
+  p.verified = candidates_verified;
+  p.trials = log.size();
+  p.consistent = consistent_trials;
+  p.seconds = elapsed();
+  progress_sink->onProgress(p);
+}
+
+}  // namespace btgc::ground

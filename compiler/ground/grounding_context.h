@@ -1,0 +1,115 @@
+// The state of one grounding run, shared by the proposer, the verifier and the refiner: the
+// working domain, the schemas with their candidate and verified models, every trial run so far,
+// the pool of physically reachable states, the hyperparameter search. Models and the input
+// domain are immutable; everything that changes during a run lives here (Drake's Context).
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compiler/ground/evidence.h"
+#include "compiler/ground/ground.h"
+#include "compiler/ground/policy_sampler.h"
+#include "compiler/ground/schema.h"
+#include "compiler/ground/trial.h"
+
+namespace btgc::ground {
+
+// An action model a policy was found for.
+struct Verified {
+  ActionModel model;
+  model::PolicyId policy = model::kNone;
+  std::vector<double> hyperparameters;
+  bool from_cache = false;
+};
+
+struct SchemaState {
+  Schema schema;
+  LiteralSpace space;
+  std::optional<ActionModel> candidate;  // proposed, not yet verified (H_E \ H)
+  std::optional<Verified> verified;      // consistent with a policy (H)
+  bool infeasible = false;
+  std::string note;                      // why infeasible / last failure
+  std::vector<std::size_t> trials;       // ids into GroundingContext::log
+  std::vector<std::string> proposed;     // texts of every model proposed for it
+  std::vector<std::string> rejected;     // texts of models whose verification failed
+  std::size_t refinements = 0;
+  std::vector<model::Literal> required_add;  // literals planning contexts asked it to add
+  std::string cache_key;
+};
+
+// A trial to run, before it has a seed and a result.
+struct TrialPlan {
+  std::uint32_t schema = 0;
+  std::uint32_t task_set = 0;
+  std::vector<model::ObjectIndex> binding;
+  model::PolicyId policy = model::kNone;
+  std::vector<double> hyperparameters;
+  std::vector<model::GroundLiteral> start;
+  bool randomize_others = true;
+  std::string purpose;
+};
+
+struct PoolState {
+  std::uint32_t task_set = 0;
+  State state;
+  std::string origin;  // "init", "end of trial 12"
+  bool sensed = false; // from a trial (all sensable atoms) rather than declared
+};
+
+class GroundingContext {
+ public:
+  GroundingContext(const model::Domain& input, TrialRunner& runner, const GroundOptions& options,
+                   ProgressSink* progress);
+
+  const model::Domain& input;
+  model::Domain domain;  // working copy: derived schema names are interned here
+  TrialRunner& runner;
+  const GroundOptions& options;
+  ProgressSink* progress_sink;
+
+  std::vector<SchemaState> schemas;
+  std::vector<bool> observable;  // per predicate: the runner senses it
+  std::vector<bool> vocabulary;  // observable, and used by the task sets or changed by a trial
+  std::deque<TrialRecord> log;
+  std::vector<PoolState> pool;
+  PolicySampler sampler;
+  std::vector<Refinement> refinements;
+  std::vector<std::string> notes;
+  std::size_t cycle = 0;
+  std::size_t candidates_proposed = 0, candidates_verified = 0;
+  std::size_t consistent_trials = 0;
+  std::mt19937_64 rng;
+
+  // Runs the plans (in parallel), records them in the log and returns their ids in order.
+  // Updates the vocabulary and the pool with what the trials sensed.
+  std::vector<std::size_t> run(const std::vector<TrialPlan>& plans);
+  // Lifted views of a schema's trials (optionally only those of one policy).
+  std::vector<LiftedTrial> lifted(std::uint32_t schema,
+                                  model::PolicyId policy = model::kNone) const;
+  // Records a proposal; false when the same model was proposed for the schema before.
+  bool propose(std::uint32_t schema, const ActionModel& model, const std::string& why);
+  void refresh(std::uint32_t schema);  // recompute the literal space after a vocabulary change
+  // Replaces a derived schema's declaration (extra parameter); its trials are rebound.
+  void extend(std::uint32_t schema, const Pattern& pattern, bool added);
+  void addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed);
+
+  bool stopRequested() const;  // Ctrl-C or budget
+  std::string stopReason() const;
+  double elapsed() const;
+  void report(const std::string& phase, const std::string& detail);
+  const model::TaskSet& taskSet(std::uint32_t i) const { return domain.task_sets.at(i); }
+  std::string text(std::uint32_t schema, const ActionModel& model) const;
+
+ private:
+  void noteVocabulary(const TrialRecord& record);
+  std::chrono::steady_clock::time_point start_;
+  std::vector<std::size_t> per_schema_counter_;
+};
+
+}  // namespace btgc::ground

@@ -1,0 +1,292 @@
+#include "compiler/ground/induce.h"
+
+#include <algorithm>
+#include <map>
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::Term;
+using Bits = std::vector<bool>;
+
+namespace {
+
+bool hasWildcard(const Literal& l) {
+  return std::any_of(l.args.begin(), l.args.end(),
+                     [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
+}
+
+// The effect signature a trial is grouped by.
+struct Signature {
+  Bits made_true, made_false;
+  std::vector<Pattern> unbound_added, unbound_deleted;
+  bool operator<(const Signature& o) const {
+    if (made_true != o.made_true) return made_true < o.made_true;
+    if (made_false != o.made_false) return made_false < o.made_false;
+    auto less = [](const std::vector<Pattern>& a, const std::vector<Pattern>& b) {
+      return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), literalLess);
+    };
+    if (less(unbound_added, o.unbound_added) || less(o.unbound_added, unbound_added))
+      return less(unbound_added, o.unbound_added);
+    return less(unbound_deleted, o.unbound_deleted);
+  }
+};
+
+std::vector<Pattern> sortedUnique(std::vector<Pattern> v) {
+  std::sort(v.begin(), v.end(), literalLess);
+  v.erase(std::unique(v.begin(), v.end(), sameLiteral), v.end());
+  return v;
+}
+
+Signature signatureOf(const LiftedTrial& t) {
+  Signature s;
+  s.made_true.resize(t.start.size());
+  s.made_false.resize(t.start.size());
+  for (std::size_t i = 0; i < t.start.size(); ++i) {
+    s.made_true[i] = !t.start[i] && t.end[i];
+    s.made_false[i] = t.start[i] && !t.end[i];
+  }
+  s.unbound_added = sortedUnique(t.unbound_added);
+  s.unbound_deleted = sortedUnique(t.unbound_deleted);
+  return s;
+}
+
+std::vector<Pattern> intersect(const std::vector<Pattern>& a, const std::vector<Pattern>& b) {
+  std::vector<Pattern> out;
+  for (const Pattern& p : a)
+    if (contains(b, p)) out.push_back(p);
+  return out;
+}
+
+// The model a focus set supports, over the space; nullopt when the set is incoherent (a
+// precondition that some trials keep and others lose).
+struct Learned {
+  ActionModel model;
+  std::vector<Pattern> unbound_deletes, unbound_adds;
+};
+
+std::optional<Learned> learn(const Schema& schema, const LiteralSpace& space,
+                             const std::vector<LiftedTrial>& trials,
+                             const std::vector<std::size_t>& focus) {
+  const std::size_t n = space.literals.size();
+  Bits pre(n, true), end_all(n, true), end_none(n, true), made_true(n, false), made_false(n, false);
+  std::vector<Pattern> unbound_del, unbound_add;
+  bool first = true;
+  for (std::size_t f : focus) {
+    const LiftedTrial& t = trials[f];
+    for (std::size_t i = 0; i < n; ++i) {
+      pre[i] = pre[i] && t.start[i];
+      end_all[i] = end_all[i] && t.end[i];
+      end_none[i] = end_none[i] && !t.end[i];
+      made_true[i] = made_true[i] || (!t.start[i] && t.end[i]);
+      made_false[i] = made_false[i] || (t.start[i] && !t.end[i]);
+    }
+    unbound_del = first ? sortedUnique(t.unbound_deleted) : intersect(unbound_del, t.unbound_deleted);
+    unbound_add = first ? sortedUnique(t.unbound_added) : intersect(unbound_add, t.unbound_added);
+    first = false;
+  }
+  Learned out;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool del = end_none[i] && made_false[i];
+    if (pre[i] && !del && !end_all[i]) return std::nullopt;  // kept by some, lost by others
+    // A delete keeps its atom in pre: trials in which the deleted atom was already false are a
+    // different situation (a binding that names the wrong support, say), not more evidence.
+    if (del && !pre[i]) return std::nullopt;
+    if (pre[i]) out.model.pre.push_back(space.literals[i]);
+    if (end_all[i] && made_true[i]) out.model.add.push_back(space.literals[i]);
+    if (del) out.model.del.push_back(space.literals[i]);
+  }
+  // Clauses the user wrote stay as written.
+  ActionModel given = schema.given();
+  if (!schema.decl.pre.hole) out.model.pre = given.pre;
+  if (!schema.decl.add.hole) out.model.add = given.add;
+  if (!schema.decl.del.hole) out.model.del = given.del;
+  canonicalize(out.model);
+  out.unbound_deletes = unbound_del;
+  out.unbound_adds = unbound_add;
+  return out;
+}
+
+bool startSatisfies(const LiteralSpace& space, const LiftedTrial& t, const ActionModel& m) {
+  return satisfiesLifted(space, t.start, m.pre);
+}
+
+}  // namespace
+
+bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
+             const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model) {
+  const TrialRecord& r = *trial.record;
+  const model::TaskSet& set = domain.task_sets.at(r.task_set);
+  auto deleted = [&](const Literal& lit) {
+    for (const Literal& d : model.del)
+      if (sameLiteral(d, lit)) return true;
+    return false;
+  };
+  for (const Literal& lit : model.add) {
+    std::optional<std::size_t> i = indexOf(space, lit);
+    if (i && !trial.end[*i]) return false;
+  }
+  for (const Literal& lit : model.pre) {
+    if (lit.negated || deleted(lit) || contains(model.add, lit)) continue;
+    std::optional<std::size_t> i = indexOf(space, lit);
+    if (i && !trial.end[*i]) return false;
+  }
+  for (const Literal& lit : model.del) {
+    if (contains(model.add, lit)) continue;
+    if (!hasWildcard(lit)) {
+      std::optional<std::size_t> i = indexOf(space, lit);
+      if (i && trial.end[*i]) return false;
+      continue;
+    }
+    // A wildcard delete: no matching atom may be true at the end unless the model adds it.
+    for (const Atom& a : r.result.end.atoms()) {
+      if (!matches(lit, a, r.binding, domain, set)) continue;
+      bool added = false;
+      for (const Literal& add : model.add) {
+        std::optional<Atom> g = groundLiteral(add, r.binding, domain, set);
+        added = added || (g && *g == a);
+      }
+      if (!added) return false;
+    }
+  }
+  (void)schema;
+  return true;
+}
+
+Induction induce(const model::Domain& domain, const Schema& schema, const LiteralSpace& space,
+                 const std::vector<LiftedTrial>& trials, const InductionOptions& options) {
+  Induction out;
+  const ActionModel given = schema.given();
+  // Trials that ran through and, when the user fixed pre, started where it holds.
+  std::vector<std::size_t> eligible;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (!trials[i].ran()) continue;
+    if (!schema.decl.pre.hole && !startSatisfies(space, trials[i], given)) continue;
+    eligible.push_back(i);
+  }
+  std::map<Signature, std::vector<std::size_t>> groups;
+  for (std::size_t i : eligible)
+    if (trials[i].changed()) groups[signatureOf(trials[i])].push_back(i);
+  if (groups.empty()) {
+    out.why = eligible.empty() ? "no trial ran through" : "no trial changed anything";
+    return out;
+  }
+
+  // Groups, largest first (ties: earliest trial), as seeds.
+  std::vector<std::vector<std::size_t>> ordered;
+  for (auto& [sig, members] : groups) ordered.push_back(members);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  });
+
+  auto addsRequired = [&](const ActionModel& m) {
+    for (const Literal& r : options.required_add)
+      if (!contains(m.add, r)) return false;
+    return true;
+  };
+  auto evaluate = [&](const ActionModel& m, std::size_t& covered, std::vector<std::size_t>& bad) {
+    covered = 0;
+    bad.clear();
+    for (std::size_t i : eligible) {
+      if (!startSatisfies(space, trials[i], m)) continue;
+      ++covered;
+      if (!endFits(domain, schema.decl, space, trials[i], m)) bad.push_back(i);
+    }
+  };
+
+  struct Candidate {
+    Learned learned;
+    std::vector<std::size_t> focus;
+    std::size_t covered = 0;
+    std::vector<std::size_t> bad;
+  };
+  std::optional<Candidate> best;
+  auto wildcards = [](const Candidate& c) {
+    return std::count_if(c.learned.model.del.begin(), c.learned.model.del.end(), hasWildcard) +
+           static_cast<long>(c.learned.unbound_deletes.size());
+  };
+  // No contradictions first; then effects bound to the parameters (a change on an object the
+  // action does not name explains less); then the model that covers the most trials.
+  auto better = [&](const Candidate& a, const Candidate& b) {
+    if (a.bad.empty() != b.bad.empty()) return a.bad.empty();
+    if (a.bad.size() != b.bad.size()) return a.bad.size() < b.bad.size();
+    if (wildcards(a) != wildcards(b)) return wildcards(a) < wildcards(b);
+    if (a.covered != b.covered) return a.covered > b.covered;
+    return a.learned.model.add.size() > b.learned.model.add.size();
+  };
+
+  for (std::size_t seed = 0; seed < ordered.size(); ++seed) {
+    std::vector<std::size_t> focus = ordered[seed];
+    std::optional<Learned> learned = learn(schema, space, trials, focus);
+    if (!learned || learned->model.add.empty() && learned->model.del.empty()) continue;
+    if (!addsRequired(learned->model)) continue;
+    // Merge other groups in while the add effects stay and nothing new contradicts.
+    for (std::size_t other = 0; other < ordered.size(); ++other) {
+      if (other == seed) continue;
+      std::vector<std::size_t> merged = focus;
+      merged.insert(merged.end(), ordered[other].begin(), ordered[other].end());
+      std::optional<Learned> next = learn(schema, space, trials, merged);
+      if (!next || next->model.add.size() != learned->model.add.size() ||
+          !addsRequired(next->model))
+        continue;
+      std::size_t covered_before, covered_after;
+      std::vector<std::size_t> bad_before, bad_after;
+      evaluate(learned->model, covered_before, bad_before);
+      evaluate(next->model, covered_after, bad_after);
+      if (bad_after.size() > bad_before.size()) continue;
+      focus = std::move(merged);
+      learned = std::move(next);
+    }
+    Candidate c{*learned, focus, 0, {}};
+    evaluate(c.learned.model, c.covered, c.bad);
+    // Separate remaining contradictions with a negated precondition: an atom false at the start
+    // of every focus trial and true at the start of a contradicting one.
+    while (options.negative_preconditions && !c.bad.empty() && schema.decl.pre.hole) {
+      std::optional<std::size_t> chosen;
+      std::size_t removed_best = 0;
+      for (std::size_t l = 0; l < space.literals.size(); ++l) {
+        bool false_in_focus = std::all_of(c.focus.begin(), c.focus.end(),
+                                          [&](std::size_t f) { return !trials[f].start[l]; });
+        if (!false_in_focus) continue;
+        std::size_t removed = static_cast<std::size_t>(std::count_if(
+            c.bad.begin(), c.bad.end(), [&](std::size_t b) { return trials[b].start[l]; }));
+        if (removed > removed_best) {
+          removed_best = removed;
+          chosen = l;
+        }
+      }
+      if (!chosen) break;
+      Literal negated = space.literals[*chosen];
+      negated.negated = true;
+      c.learned.model.pre.push_back(negated);
+      canonicalize(c.learned.model);
+      evaluate(c.learned.model, c.covered, c.bad);
+    }
+    if (!best || better(c, *best)) best = std::move(c);
+  }
+  if (!best) {
+    out.why = options.required_add.empty()
+                  ? "no group of trials has a coherent effect"
+                  : "no trial made " + literalText(domain, schema.decl, options.required_add[0]) +
+                        " true together with a coherent effect";
+    return out;
+  }
+  out.model = best->learned.model;
+  out.focus = best->focus;
+  out.covered = best->covered;
+  out.contradicting = best->bad.size();
+  out.unbound_deletes = best->learned.unbound_deletes;
+  // An extra parameter: a change on exactly one unbound object, the same in every focus trial.
+  auto singleWildcard = [](const Pattern& p) {
+    return std::count_if(p.args.begin(), p.args.end(), [](const Term& t) {
+             return t.kind == Term::Kind::Wildcard;
+           }) == 1;
+  };
+  for (const Pattern& p : best->learned.unbound_deletes)
+    if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, false};
+  for (const Pattern& p : best->learned.unbound_adds)
+    if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, true};
+  return out;
+}
+
+}  // namespace btgc::ground

@@ -1,0 +1,224 @@
+#include "compiler/ground/refiner.h"
+
+#include <algorithm>
+#include <map>
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::Term;
+
+namespace {
+
+std::string fraction(std::size_t a, std::size_t b) {
+  return std::to_string(a) + "/" + std::to_string(b);
+}
+
+bool mentionsPredicate(const ActionModel& m, model::PredicateId p) {
+  for (const auto* clause : {&m.pre, &m.add, &m.del})
+    for (const Literal& l : *clause)
+      if (l.predicate == p) return true;
+  return false;
+}
+
+// The trials the refinement reasons about: this template's, with the incumbent hyperparameters
+// when there is one (so that a bad setting is not mistaken for a missing precondition).
+std::vector<std::size_t> relevantTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                        const VerificationOutcome& outcome) {
+  std::vector<std::size_t> out;
+  for (std::size_t id : ctx.schemas[schema].trials) {
+    const TrialRecord& r = ctx.log[id];
+    if (r.policy != outcome.policy || !r.result.realized) continue;
+    if (!outcome.hyperparameters.empty() && r.hyperparameters != outcome.hyperparameters) continue;
+    out.push_back(id);
+  }
+  return out;
+}
+
+std::string mostCommonReason(const std::vector<JudgedTrial>& judged) {
+  std::map<std::string, std::size_t> reasons;
+  for (const JudgedTrial& j : judged)
+    if (!j.record->result.policy_succeeded) ++reasons[j.record->result.failure_reason];
+  std::string best;
+  std::size_t n = 0;
+  for (const auto& [reason, count] : reasons)
+    if (count > n) {
+      best = reason;
+      n = count;
+    }
+  return best;
+}
+
+}  // namespace
+
+RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
+                          const ActionModel& model, const VerificationOutcome& outcome) {
+  RefinementProposal out;
+  const SchemaState& s = ctx.schemas.at(schema);
+  const model::ActionSchema& decl = s.schema.decl;
+  const std::string action = s.schema.name(ctx.domain);
+  std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, relevantTrials(ctx, schema, outcome));
+  std::vector<const JudgedTrial*> good, bad;
+  for (const JudgedTrial& j : judged) {
+    if (!j.verdict.applicable) continue;
+    (j.verdict.consistent ? good : bad).push_back(&j);
+  }
+  auto change = [&](std::string kind, std::string what, std::string evidence) {
+    out.changes.push_back({action, std::move(kind), std::move(what), std::move(evidence), ctx.cycle});
+  };
+  std::string lifted_head = ctx.domain.nameOf(decl.name) + "(";
+  for (std::size_t i = 0; i < decl.params.size(); ++i)
+    lifted_head += (i ? ", " : "") + ctx.domain.nameOf(decl.params[i].name);
+  lifted_head += ")";
+
+  if (good.empty() && bad.empty()) {
+    out.why = "no trial started where the precondition holds";
+    return out;
+  }
+
+  ActionModel next = model;
+  // ---- stale beliefs: declared after the fact, they never break a consistent trial
+  if (!good.empty()) {
+    for (const StaleBelief& b : staleBeliefs(ctx, schema, model, judged)) {
+      next.del.push_back(b.pattern);
+      change("added stale delete", literalText(ctx.domain, decl, b.pattern),
+             lifted_head + " made " + b.example + " false in " + fraction(b.deleted, b.opportunities) +
+                 " consistent trials where it held at the start, but the model kept believing it");
+    }
+  }
+
+  // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
+  if (!good.empty() && !bad.empty() && decl.params.size() > 0) {
+    const LiteralSpace& space = s.space;
+    std::vector<std::vector<bool>> start_good, start_bad;
+    auto liftedStart = [&](const JudgedTrial* j) {
+      return lift(ctx.domain, decl, space, *j->record, ctx.vocabulary).start;
+    };
+    for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
+    for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
+    std::vector<bool> excluded(bad.size(), false);
+    while (std::count(excluded.begin(), excluded.end(), false) > 0) {
+      struct Choice {
+        std::size_t literal = 0;
+        bool negated = false;
+        std::size_t removes = 0;
+        int preference = 0;
+      };
+      std::optional<Choice> best;
+      for (std::size_t l = 0; l < space.literals.size(); ++l) {
+        for (bool negated : {false, true}) {
+          Literal cand = space.literals[l];
+          cand.negated = negated;
+          if (contains(next.pre, cand)) continue;
+          bool all_good = std::all_of(start_good.begin(), start_good.end(),
+                                      [&](const std::vector<bool>& st) { return st[l] != negated; });
+          if (!all_good) continue;
+          std::size_t removes = 0;
+          for (std::size_t b = 0; b < bad.size(); ++b)
+            if (!excluded[b] && start_bad[b][l] == negated) ++removes;
+          if (removes == 0) continue;
+          // Prefer predicates the model already talks about, then positive literals.
+          int preference = (mentionsPredicate(next, cand.predicate) ? 2 : 0) + (negated ? 0 : 1);
+          if (!best || removes > best->removes ||
+              (removes == best->removes && preference > best->preference))
+            best = Choice{l, negated, removes, preference};
+        }
+      }
+      if (!best) break;
+      Literal lit = space.literals[best->literal];
+      lit.negated = best->negated;
+      // The evidence over every applicable trial.
+      std::size_t with = 0, with_ok = 0, without = 0, without_ok = 0;
+      for (std::size_t g = 0; g < good.size(); ++g) {
+        bool holds = start_good[g][best->literal] != best->negated;
+        (holds ? with : without) += 1;
+        (holds ? with_ok : without_ok) += 1;
+      }
+      for (std::size_t b = 0; b < bad.size(); ++b) {
+        bool holds = start_bad[b][best->literal] != best->negated;
+        (holds ? with : without) += 1;
+        if (holds) continue;
+        excluded[b] = true;
+      }
+      next.pre.push_back(lit);
+      std::string text = literalText(ctx.domain, decl, lit);
+      change("added precondition", text,
+             lifted_head + " ended consistent in " + fraction(with_ok, with) + " trials where " +
+                 text + " held at the start and in " + fraction(without_ok, without) +
+                 " where it did not");
+    }
+  }
+
+  // ---- wrong effects: nothing was ever consistent, but the policy did run through
+  if (good.empty()) {
+    std::vector<const JudgedTrial*> ran;
+    for (const JudgedTrial* j : bad)
+      if (j->record->result.policy_succeeded) ran.push_back(j);
+    if (ran.empty()) {
+      out.infeasible = true;
+      out.why = "the policy failed in all " + std::to_string(bad.size()) +
+                " trials started where the precondition holds: " + mostCommonReason(judged);
+      return out;
+    }
+    const LiteralSpace& space = s.space;
+    std::vector<LiftedTrial> lifted;
+    for (const JudgedTrial* j : ran) lifted.push_back(lift(ctx.domain, decl, space, *j->record, ctx.vocabulary));
+    for (std::size_t l = 0; l < space.literals.size(); ++l) {
+      std::size_t end_true = 0, made_true = 0, made_false = 0, end_false = 0;
+      for (const LiftedTrial& t : lifted) {
+        end_true += t.end[l];
+        end_false += !t.end[l];
+        made_true += !t.start[l] && t.end[l];
+        made_false += t.start[l] && !t.end[l];
+      }
+      const Literal& lit = space.literals[l];
+      std::string text = literalText(ctx.domain, decl, lit);
+      const std::size_t n = lifted.size();
+      if (contains(next.add, lit) && end_true * 2 < n) {
+        next.add.erase(std::remove_if(next.add.begin(), next.add.end(),
+                                      [&](const Literal& a) { return sameLiteral(a, lit); }),
+                       next.add.end());
+        change("removed add effect", text,
+               text + " was true at the end of only " + fraction(end_true, n) +
+                   " trials in which the policy ran through");
+      } else if (!contains(next.add, lit) && made_true > 0 && end_true * 10 >= n * 9) {
+        next.add.push_back(lit);
+        change("added add effect", text,
+               "the policy made " + text + " true in " + fraction(made_true, n) +
+                   " trials and it held at the end of " + fraction(end_true, n));
+      }
+      if (contains(next.del, lit) && end_false * 2 < n) {
+        next.del.erase(std::remove_if(next.del.begin(), next.del.end(),
+                                      [&](const Literal& a) { return sameLiteral(a, lit); }),
+                       next.del.end());
+        change("removed delete", text,
+               text + " was still true at the end of " + fraction(n - end_false, n) + " trials");
+      } else if (!contains(next.del, lit) && made_false > 0 && end_false * 10 >= n * 9 &&
+                 contains(next.pre, lit)) {
+        next.del.push_back(lit);
+        change("added delete", text,
+               "the policy made " + text + " false in " + fraction(made_false, n) + " trials");
+      }
+    }
+  }
+
+  canonicalize(next);
+  if (next == model || out.changes.empty()) {
+    out.why = good.empty() ? "no trial ended consistent and no change to the model explains why"
+                           : "consistent in " + fraction(good.size(), good.size() + bad.size()) +
+                                 " trials and no literal over the parameters separates the "
+                                 "consistent from the inconsistent ones";
+    out.changes.clear();
+    return out;
+  }
+  if (next.add.empty() && next.del.empty()) {
+    out.infeasible = true;
+    out.why = "the policy changes none of the action's literals";
+    out.changes.clear();
+    return out;
+  }
+  out.model = next;
+  return out;
+}
+
+}  // namespace btgc::ground

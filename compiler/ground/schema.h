@@ -1,0 +1,98 @@
+// Action schemas as the grounding engine works on them, and the lifted models it proposes.
+//
+// A schema is a user's `action` declaration (whose pre/add/del may be holes `?`) or, for a
+// domain without action models, one derived from a policy template: its typed parameters, all
+// three clauses holes, that template as its only policy. An ActionModel is one candidate for the
+// three clauses: literals over the schema's parameters (and, in del, `_` wildcards).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/ground/state.h"
+#include "compiler/model/domain.h"
+
+namespace btgc::ground {
+
+struct ActionModel {
+  std::vector<model::Literal> pre, add, del;
+
+  bool operator==(const ActionModel& o) const;
+  bool operator!=(const ActionModel& o) const { return !(*this == o); }
+};
+
+bool sameLiteral(const model::Literal& a, const model::Literal& b);  // ignores spans
+bool literalLess(const model::Literal& a, const model::Literal& b);
+bool contains(const std::vector<model::Literal>& list, const model::Literal& lit);
+// Sorts each clause, drops duplicates and spans, and removes deletes that are also added.
+void canonicalize(ActionModel& model);
+
+struct Schema {
+  model::ActionSchema decl;             // name, params, clauses as given (holes), policies, cost
+  model::ActionId source = model::kNone;  // the input domain's action, kNone when derived
+  bool derived = false;                 // made from a policy template
+  bool extended = false;                // gained a parameter for an effect on an unbound object
+
+  const std::string& name(const model::Domain& d) const { return d.nameOf(decl.name); }
+  bool hasHoles() const { return decl.pre.hole || decl.add.hole || decl.del.hole; }
+  // The clauses the user wrote (not holes), as a model: the part grounding must respect.
+  ActionModel given() const;
+};
+
+// The user's action schemas; when the domain declares none, one per policy template that the
+// task sets' objects can bind (named after it: top_grasp -> TopGrasp; the name is interned in
+// `domain`, the engine's working copy).
+std::vector<Schema> schemasOf(model::Domain& domain);
+
+// "pre: HandEmpty(r), On(x, s); add: Holding(r, x); del: HandEmpty(r), On(x, s)".
+std::string modelText(const model::Domain& domain, const model::ActionSchema& schema,
+                      const ActionModel& model);
+std::string literalText(const model::Domain& domain, const model::ActionSchema& schema,
+                        const model::Literal& literal);
+// "Stack(panda, a, b)".
+std::string bindingText(const model::Domain& domain, const model::TaskSet& set,
+                        const model::ActionSchema& schema,
+                        const std::vector<model::ObjectIndex>& binding);
+
+// ---------- between lifted and ground
+
+// The ground atom of a literal under a binding; nullopt for a wildcard or a constant the task
+// set lacks.
+std::optional<Atom> groundLiteral(const model::Literal& literal,
+                                  const std::vector<model::ObjectIndex>& binding,
+                                  const model::Domain& domain, const model::TaskSet& set);
+// Whether `atom` is an instance of `literal` (wildcards match anything) under the binding.
+bool matches(const model::Literal& literal, const Atom& atom,
+             const std::vector<model::ObjectIndex>& binding, const model::Domain& domain,
+             const model::TaskSet& set);
+// The literal over parameters that names `atom` under an injective binding; nullopt when an
+// argument is not bound, or when the parameter's type does not fit the predicate.
+std::optional<model::Literal> liftAtom(const Atom& atom,
+                                       const std::vector<model::ObjectIndex>& binding,
+                                       const model::Domain& domain,
+                                       const model::ActionSchema& schema);
+// Every type-correct binding of the schema's parameters to distinct task-set objects.
+std::vector<std::vector<model::ObjectIndex>> bindings(const model::Domain& domain,
+                                                      const model::TaskSet& set,
+                                                      const model::ActionSchema& schema);
+// The objects a policy template receives when the action runs with `binding` (by name).
+std::optional<std::vector<model::ObjectIndex>> policyObjects(
+    const model::Domain& domain, const model::ActionSchema& schema, model::PolicyId policy,
+    const std::vector<model::ObjectIndex>& binding);
+
+// ---------- the model space
+
+// The literals a model of `schema` may use: every predicate in `vocabulary` over every tuple of
+// the schema's parameters whose types fit, and for del the same with `_` in place of all but
+// the parameters (stale deletes). This is the typed model space of the paper's H_P: its size is
+// 2^(3 * literals.size()).
+struct LiteralSpace {
+  std::vector<model::Literal> literals;
+  std::vector<model::Literal> wildcards;
+};
+LiteralSpace literalSpace(const model::Domain& domain, const model::ActionSchema& schema,
+                          const std::vector<bool>& vocabulary);
+
+}  // namespace btgc::ground

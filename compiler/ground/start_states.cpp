@@ -1,0 +1,158 @@
+#include "compiler/ground/start_states.h"
+
+#include <algorithm>
+#include <map>
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::ObjectIndex;
+
+bool holdsUnder(const model::Domain& domain, const model::TaskSet& set, const State& state,
+                const std::vector<Literal>& literals, const std::vector<ObjectIndex>& binding) {
+  for (const Literal& lit : literals) {
+    std::optional<Atom> atom = groundLiteral(lit, binding, domain, set);
+    bool holds = atom && state.holds(*atom);
+    if (holds == lit.negated) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// The schema's literals under a binding in a state, as a key for "tried this situation".
+std::vector<bool> situation(const model::Domain& domain, const model::TaskSet& set,
+                            const LiteralSpace& space, const State& state,
+                            const std::vector<ObjectIndex>& binding) {
+  std::vector<bool> key;
+  for (const Literal& lit : space.literals) {
+    std::optional<Atom> atom = groundLiteral(lit, binding, domain, set);
+    key.push_back(atom && state.holds(*atom));
+  }
+  return key;
+}
+
+struct Candidate {
+  Start start;
+  std::size_t tried = 0;   // earlier trials from the same situation
+  std::size_t richness = 0;  // literals of the schema that hold: a binding that names the
+                             // objects the state relates (x's own support) says more
+  std::uint64_t tie = 0;   // random tie-break
+};
+
+}  // namespace
+
+std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& query,
+                                std::mt19937_64& rng) {
+  const SchemaState& s = ctx.schemas.at(query.schema);
+  const model::ActionSchema& decl = s.schema.decl;
+
+  // How often each situation was tried already.
+  std::map<std::pair<std::uint32_t, std::vector<bool>>, std::size_t> tried;
+  for (std::size_t id : s.trials) {
+    const TrialRecord& r = ctx.log[id];
+    if (!r.result.realized) continue;
+    ++tried[{r.task_set, situation(ctx.domain, ctx.taskSet(r.task_set), s.space, r.result.start,
+                                   r.binding)}];
+  }
+
+  auto bindingsOf = [&](std::uint32_t t) {
+    std::vector<std::vector<ObjectIndex>> out;
+    if (query.task_set != model::kNone && query.task_set != t) return out;
+    for (std::vector<ObjectIndex>& b : bindings(ctx.domain, ctx.taskSet(t), decl)) {
+      bool fits = true;
+      for (std::size_t i = 0; i < query.partial.size() && i < b.size(); ++i)
+        fits = fits && (query.partial[i] == model::kNone || query.partial[i] == b[i]);
+      if (fits) out.push_back(std::move(b));
+    }
+    return out;
+  };
+
+  std::vector<Candidate> pooled;
+  std::map<std::uint32_t, std::vector<std::vector<ObjectIndex>>> all_bindings;
+  for (std::uint32_t t = 0; t < ctx.domain.task_sets.size(); ++t) all_bindings[t] = bindingsOf(t);
+  std::uniform_int_distribution<std::uint64_t> tie;
+  for (const PoolState& p : ctx.pool) {
+    const model::TaskSet& set = ctx.taskSet(p.task_set);
+    for (const std::vector<ObjectIndex>& b : all_bindings[p.task_set]) {
+      if (!holdsUnder(ctx.domain, set, p.state, query.holds, b)) continue;
+      Candidate c;
+      c.start.task_set = p.task_set;
+      c.start.binding = b;
+      for (const Atom& a : p.state.atoms())
+        if (a.predicate < ctx.vocabulary.size() && ctx.vocabulary[a.predicate])
+          c.start.literals.push_back(toLiteral(a));
+      c.start.randomize_others = false;
+      c.start.origin = p.origin;
+      std::vector<bool> key = situation(ctx.domain, set, s.space, p.state, b);
+      auto it = tried.find({p.task_set, key});
+      c.tried = it == tried.end() ? 0 : it->second;
+      c.richness = static_cast<std::size_t>(std::count(key.begin(), key.end(), true));
+      c.tie = tie(rng);
+      pooled.push_back(std::move(c));
+    }
+  }
+  std::sort(pooled.begin(), pooled.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.tried != b.tried) return a.tried < b.tried;
+    if (a.richness != b.richness) return a.richness > b.richness;
+    return a.tie < b.tie;
+  });
+  // One start per situation before any repeats.
+  std::vector<Start> from_pool;
+  std::set<std::pair<std::uint32_t, std::vector<bool>>> taken;
+  for (const Candidate& c : pooled) {
+    const model::TaskSet& set = ctx.taskSet(c.start.task_set);
+    State st;
+    for (const model::GroundLiteral& l : c.start.literals) st.insert(toAtom(l));
+    if (!taken.insert({c.start.task_set, situation(ctx.domain, set, s.space, st, c.start.binding)})
+             .second)
+      continue;
+    from_pool.push_back(c.start);
+  }
+
+  // Random scenarios: the literals under a random binding, everything else left to the runner.
+  std::vector<Start> random;
+  std::vector<std::pair<std::uint32_t, std::vector<ObjectIndex>>> choices;
+  for (auto& [t, bs] : all_bindings)
+    for (auto& b : bs) choices.push_back({t, b});
+  std::shuffle(choices.begin(), choices.end(), rng);
+  for (const auto& [t, b] : choices) {
+    Start st;
+    st.task_set = t;
+    st.binding = b;
+    bool ok = true;
+    for (const Literal& lit : query.holds) {
+      std::optional<Atom> atom = groundLiteral(lit, b, ctx.domain, ctx.taskSet(t));
+      if (!atom) {
+        ok = ok && lit.negated;
+        continue;
+      }
+      if (!ctx.observable[atom->predicate]) continue;  // the runner cannot arrange it
+      st.literals.push_back(toLiteral(*atom, lit.negated));
+    }
+    if (!ok) continue;
+    st.randomize_others = true;
+    st.origin = "random scenario";
+    random.push_back(std::move(st));
+  }
+
+  std::vector<Start> out;
+  std::size_t want_random = static_cast<std::size_t>(query.random_fraction * query.count + 0.5);
+  if (from_pool.empty()) want_random = query.count;
+  std::size_t pool_i = 0, random_i = 0;
+  while (out.size() < query.count && (pool_i < from_pool.size() || random_i < random.size())) {
+    bool take_random = random_i < random.size() &&
+                       (pool_i >= from_pool.size() || random_i < want_random);
+    if (take_random) {
+      out.push_back(random[random_i++ % random.size()]);
+    } else {
+      out.push_back(from_pool[pool_i++]);
+    }
+  }
+  // Few situations: repeat them (a repeat is still a new physical trial).
+  for (std::size_t k = 0; out.size() < query.count && !(from_pool.empty() && random.empty()); ++k)
+    out.push_back(!from_pool.empty() ? from_pool[k % from_pool.size()] : random[k % random.size()]);
+  return out;
+}
+
+}  // namespace btgc::ground

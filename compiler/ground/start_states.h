@@ -1,0 +1,46 @@
+// Where trials start. Two sources, both physically consistent by construction:
+// - the pool: states the world has really been in (the task sets' initial states, the sensed
+//   starts and ends of earlier trials), realized exactly, with a binding under which the
+//   requested literals hold;
+// - random scenarios: only the requested literals are fixed and the runner arranges everything
+//   else at random (the paper's "sample a scenario where pre(h) holds"), which is how a missing
+//   precondition shows up.
+// Among candidates, starts whose lifted view (the schema's literals under the binding) has been
+// tried least often come first, so successive trials cover different situations.
+#pragma once
+
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "compiler/ground/grounding_context.h"
+
+namespace btgc::ground {
+
+struct StartQuery {
+  std::uint32_t schema = 0;
+  std::vector<model::Literal> holds;       // lifted literals that must hold (negated: must not)
+  // Per schema parameter, a fixed object or model::kNone (free); empty: all free.
+  std::vector<model::ObjectIndex> partial;
+  std::uint32_t task_set = model::kNone;   // kNone: any task set
+  std::size_t count = 1;
+  double random_fraction = 0.5;            // share of random scenarios among the starts
+};
+
+struct Start {
+  std::uint32_t task_set = 0;
+  std::vector<model::ObjectIndex> binding;
+  std::vector<model::GroundLiteral> literals;
+  bool randomize_others = false;
+  std::string origin;
+};
+
+std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& query,
+                                std::mt19937_64& rng);
+
+// Whether the literals hold in a state under a binding (negated: the atom is absent).
+bool holdsUnder(const model::Domain& domain, const model::TaskSet& set, const State& state,
+                const std::vector<model::Literal>& literals,
+                const std::vector<model::ObjectIndex>& binding);
+
+}  // namespace btgc::ground
