@@ -61,18 +61,21 @@ std::uint32_t decodeCodePoint(const std::string& text, std::size_t at, std::size
 
 // How a stray character is shown in a message: itself when visible, else its code point.
 std::string displayCharacter(const std::string& text, std::size_t at, std::size_t length) {
-  std::uint32_t cp = decodeCodePoint(text, at, length);
-  bool visible = (cp > 0x20 && cp < 0x7F) || (cp >= 0xA1 && cp != 0xAD && !(cp >= 0x2000 && cp <= 0x206F) &&
-                                              cp != 0xFEFF && !(cp >= 0xFFF0 && cp <= 0xFFFF));
-  if (visible) return text.substr(at, length);
+  const std::uint32_t cp = decodeCodePoint(text, at, length);
+  const bool invisible = cp <= 0x20 || (cp >= 0x7F && cp <= 0xA0) || cp == 0xAD ||
+                         (cp >= 0x2000 && cp <= 0x200F) ||  // spaces, zero-width joiners, marks
+                         (cp >= 0x2028 && cp <= 0x202F) || (cp >= 0x205F && cp <= 0x206F) ||
+                         cp == 0xFEFF || (cp >= 0xFFF0 && cp <= 0xFFFF);
+  if (!invisible) return text.substr(at, length);
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(cp));
   return buffer;
 }
 
-const char* strayCharacterHint(unsigned char first) {
-  if (first >= 0x80) return "only ASCII may appear outside comments and strings";
-  switch (first) {
+const char* strayCharacterHint(std::uint32_t cp) {
+  if (cp == 0x201C || cp == 0x201D) return "strings are written in straight double quotes \"...\"";
+  if (cp >= 0x80) return "only ASCII may appear outside comments and strings";
+  switch (cp) {
     case '#': return "comments start with // or /*";
     case '\'': return "strings are written in double quotes";
     case '&': case '!': case '~': return "negate a literal with 'not'";
@@ -167,7 +170,7 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
     Diagnostic* d = stray_characters.report(
         Span{file, s.begin, s.end}, displayCharacter(text, s.begin, s.end - s.begin),
         stray.size() - i - 1);
-    if (d != nullptr) d->hint = strayCharacterHint(static_cast<unsigned char>(text[s.begin]));
+    if (d != nullptr) d->hint = strayCharacterHint(decodeCodePoint(text, s.begin, s.end - s.begin));
   }
   return out;
 }

@@ -86,6 +86,15 @@ TEST_CASE("stray characters are reported once each and dropped") {
   CHECK(l.result.error_offsets.size() == 3);
 }
 
+TEST_CASE("pasted typography is named helpfully") {
+  Lexed l("import \u201Cx.btg\u201D;\u200Btype a;");
+  const auto& d = l.diagnostics.diagnostics();
+  REQUIRE(d.size() == 3);
+  CHECK(d[0].message == "unexpected character '\u201C'");
+  CHECK(d[0].hint == "strings are written in straight double quotes \"...\"");
+  CHECK(d[2].message == "unexpected character 'U+200B'");  // a zero-width space is invisible
+}
+
 TEST_CASE("unterminated comments and strings") {
   Lexed comment("type a;\n  /* never closed\ntype b;");
   CHECK(comment.codes() == "E011@2:3 ");
