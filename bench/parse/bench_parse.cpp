@@ -1,5 +1,7 @@
 // Parse/check benchmark: times Parse() alone, Check() (load + parse + imports + resolve + types)
-// and Lint() on one file, repeated, and reports the best time of each and the peak RSS.
+// and Lint() on one file, repeated, and reports the first (cold) and the best time of each and the
+// peak RSS. The first run is what a CLI user sees: ANTLR builds its DFA caches while it parses, so
+// later runs in the same process are faster (what the language server sees).
 //
 //   btgc_bench_parse FILE [--repeat N]      (bench/parse/run.sh generates FILE and runs this)
 #include <sys/resource.h>
@@ -55,7 +57,14 @@ int main(int argc, char** argv) {
   CheckOptions check_options;
   check_options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
 
-  double best_parse = 1e300, best_check = 1e300, best_lint = 1e300;
+  struct Timing {
+    double first = -1, best = 1e300;
+    void add(double ms) {
+      if (first < 0) first = ms;
+      best = std::min(best, ms);
+    }
+    bool measured() const { return first >= 0; }
+  } parse_time, check_time, lint_time;
   std::size_t declarations = 0, diagnostics = 0, errors = 0;
   for (int round = 0; round < repeat; ++round) {
     {
@@ -64,18 +73,18 @@ int main(int argc, char** argv) {
       DiagnosticSink sink;
       auto start = Clock::now();
       ast::File ast = Parse(sources, file, ParseOptions{}, sink);
-      best_parse = std::min(best_parse, millisecondsSince(start));
+      parse_time.add(millisecondsSince(start));
       declarations = ast.decls.size();
     }
     SourceMap sources;
     DiagnosticSink sink;
     auto start = Clock::now();
     CheckResult result = Check(path, fs, sources, check_options, sink);
-    best_check = std::min(best_check, millisecondsSince(start));
+    check_time.add(millisecondsSince(start));
     if (result.domain) {
       start = Clock::now();
       Lint(*result.domain, result.files, LintOptions{}, sink);
-      best_lint = std::min(best_lint, millisecondsSince(start));
+      lint_time.add(millisecondsSince(start));
     }
     diagnostics = sink.diagnostics().size();
     errors = sink.errorCount();
@@ -84,11 +93,15 @@ int main(int argc, char** argv) {
   std::printf("file           %s\n", path.c_str());
   std::printf("size           %zu lines, %.1f MB, %zu declarations\n", lines,
               static_cast<double>(text->size()) / (1 << 20), declarations);
-  std::printf("parse          %8.1f ms   (%.0f lines/s)\n", best_parse, lines / (best_parse / 1e3));
-  std::printf("check          %8.1f ms   (load + parse + imports + resolve + types)\n", best_check);
-  if (best_lint < 1e300) std::printf("lint           %8.1f ms\n", best_lint);
+  std::printf("               first (cold)      best of %d\n", repeat);
+  std::printf("parse          %8.1f ms      %8.1f ms   (%.0f lines/s at best)\n", parse_time.first,
+              parse_time.best, lines / (parse_time.best / 1e3));
+  std::printf("check          %8.1f ms      %8.1f ms   (load + parse + imports + resolve + types)\n",
+              check_time.first, check_time.best);
+  if (lint_time.measured())
+    std::printf("lint           %8.1f ms      %8.1f ms\n", lint_time.first, lint_time.best);
   std::printf("peak RSS       %8.1f MB\n", peakRssKilobytes() / 1024.0);
-  std::printf("diagnostics    %zu (%zu errors)   best of %d runs\n", diagnostics, errors, repeat);
+  std::printf("diagnostics    %zu (%zu errors)\n", diagnostics, errors);
   // The generated domain is valid: an error means the checker (or the generator) is wrong.
   return errors == 0 ? 0 : 1;
 }
