@@ -34,7 +34,7 @@ foreach(file ${golden_files})
   if(file MATCHES "/fixtures/")
     continue()  # files that tests import, not tests
   endif()
-  file(RELATIVE_PATH name "${CMAKE_CURRENT_SOURCE_DIR}" "${file}")
+  file(RELATIVE_PATH name "${CMAKE_CURRENT_SOURCE_DIR}/golden" "${file}")
   string(REGEX REPLACE "\\.btg$" "" name "${name}")
   add_test(NAME "golden: ${name}" COMMAND btgc_golden_test "${file}")
   set_tests_properties("golden: ${name}" PROPERTIES LABELS golden TIMEOUT 60)
