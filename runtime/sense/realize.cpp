@@ -1,0 +1,270 @@
+#include "runtime/sense/realize.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "runtime/sense/geometry.h"
+
+namespace btgc::sense {
+
+namespace {
+
+constexpr double kDrop = 0.001;        // m: objects are set this far above their support
+constexpr double kClearance = 0.015;   // m: gap kept between objects set down side by side
+constexpr double kRobotKeepOut = 0.15; // m: radius around a robot base where nothing is set
+constexpr int kSpotTries = 400;
+
+double yawOf(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d r = pose.linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+Eigen::Isometry3d upright(const Eigen::Vector3d& centre, double yaw) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(centre);
+  pose.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return pose;
+}
+
+// Radius of the circle that holds the object's outline, seen from above.
+double outlineRadius(const sim::World& world, BodyIndex x) {
+  const Eigen::Vector3d h = halfExtents(world.shape(x));
+  return std::hypot(h.x(), h.y());
+}
+
+bool isRegion(const sim::World& world, BodyIndex b) {
+  return world.shape(b).kind == model::Shape::Kind::Region;
+}
+
+}  // namespace
+
+RealizeContext::RealizeContext(sim::World& world, const SenseTolerances& tolerances,
+                               std::uint64_t seed)
+    : world_(world), tolerances_(tolerances), rng_(seed) {}
+
+bool RealizeContext::fail(std::string reason) {
+  problems_.push_back(std::move(reason));
+  return false;
+}
+
+bool RealizeContext::spotIsFree(BodyIndex x, BodyIndex s, const Eigen::Vector3d& centre) const {
+  const double rx = outlineRadius(world_, x);
+  for (BodyIndex y : world_.bodies(model::BodyRole::Object)) {
+    if (y == x || world_.holder(y)) continue;
+    const double ry = outlineRadius(world_, y);
+    if (horizontalDistance(world_.pose(y).translation(), centre) < rx + ry + kClearance) {
+      return false;
+    }
+  }
+  for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
+    // Keep regions free unless a region is where x is meant to go.
+    if (f != s && isRegion(world_, f) && overFootprint(world_, f, centre, rx + kClearance)) {
+      return false;
+    }
+  }
+  for (BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
+    if (horizontalDistance(world_.basePose(r).translation(), centre) < kRobotKeepOut + rx) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Eigen::Isometry3d> RealizeContext::findSpot(
+    BodyIndex x, BodyIndex s, const std::function<bool(const Eigen::Vector3d&)>& accept) {
+  const model::Shape::Kind kind = world_.shape(s).kind;
+  if (kind == model::Shape::Kind::Urdf) return std::nullopt;
+  const Eigen::Isometry3d s_pose = world_.pose(s);
+  const Eigen::Vector3d hs = halfExtents(world_.shape(s));
+  const double hz = halfExtents(world_.shape(x)).z();
+  const double z = topOf(world_, s) + hz + kDrop;
+  const double rx = outlineRadius(world_, x);
+  // Keep x's outline on the surface when it fits, else at least its centre.
+  const double ux = std::max(0.0, hs.x() - rx), uy = std::max(0.0, hs.y() - rx);
+  const double yaw = yawOf(world_.pose(x));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < kSpotTries; ++i) {
+    // Regions hold one object: try their centre first.
+    Eigen::Vector3d local(0, 0, 0);
+    if (i > 0 || kind != model::Shape::Kind::Region) local = {unit(rng_) * ux, unit(rng_) * uy, 0};
+    Eigen::Vector3d centre = s_pose * local;
+    centre.z() = z;
+    if (!overFootprint(world_, s, centre)) continue;  // a disc's corners
+    if (accept && !accept(centre)) continue;
+    if (!spotIsFree(x, s, centre)) continue;
+    return upright(centre, yaw);
+  }
+  return std::nullopt;
+}
+
+bool RealizeContext::placeOn(BodyIndex x, BodyIndex s) {
+  if (world_.role(s) == model::BodyRole::Object) {
+    if (world_.holder(s)) return fail(world_.name(x) + " cannot be put on " + world_.name(s) +
+                                      ", which is held");
+    const Eigen::Isometry3d s_pose = world_.pose(s);
+    Eigen::Vector3d centre = s_pose.translation();
+    centre.z() = topOf(world_, s) + halfExtents(world_.shape(x)).z() + kDrop;
+    world_.setObjectPose(x, upright(centre, yawOf(s_pose)));
+    return true;
+  }
+  std::optional<Eigen::Isometry3d> spot = findSpot(x, s);
+  if (!spot) return fail("no free spot for " + world_.name(x) + " on " + world_.name(s));
+  world_.setObjectPose(x, *spot);
+  return true;
+}
+
+bool RealizeContext::moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid) {
+  auto in_reach = [&](const Eigen::Vector3d& c) {
+    for (BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
+      const double d = horizontalDistance(world_.basePose(r).translation(), c);
+      // A margin inside the sensed annulus so that policies can still act on x there.
+      if (d >= tolerances_.reach_min + 0.1 && d <= tolerances_.reach_max - 0.1) return true;
+    }
+    return world_.bodies(model::BodyRole::Robot).empty();
+  };
+  for (bool need_reach : {true, false}) {
+    for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
+      if (isRegion(world_, f) || std::count(avoid.begin(), avoid.end(), f)) continue;
+      std::optional<Eigen::Isometry3d> spot =
+          findSpot(x, f, need_reach ? std::function<bool(const Eigen::Vector3d&)>(in_reach)
+                                    : std::function<bool(const Eigen::Vector3d&)>());
+      if (spot) {
+        world_.setObjectPose(x, *spot);
+        return true;
+      }
+    }
+  }
+  return fail("no free spot to move " + world_.name(x) + " to");
+}
+
+// ---------- realizeState
+
+namespace {
+
+struct Item {
+  model::GroundLiteral literal;
+  SenseCall call;
+  int depth = 0;     // support relations: how many supports are placed below
+  bool region = false;  // support relations: s is a region (placed before plain surfaces)
+};
+
+std::vector<model::GroundLiteral> allOtherAtoms(const sim::World& world,
+                                                const PredicateSensor& sensor,
+                                                const std::vector<model::GroundLiteral>& given) {
+  const model::Domain& domain = sensor.domain();
+  const model::TaskSet& set = sensor.taskSet();
+  std::vector<model::GroundLiteral> out;
+  for (model::PredicateId p = 0; p < domain.predicates.size(); ++p) {
+    const model::Predicate& predicate = domain.predicates[p];
+    if (!predicate.sense) continue;
+    std::vector<std::vector<model::ObjectIndex>> choices;
+    for (const model::Parameter& param : predicate.params) {
+      choices.push_back(domain.objectsOfType(set, param.type.object_type));
+    }
+    std::vector<model::ObjectIndex> args(choices.size());
+    // Odometer over the argument choices.
+    std::vector<std::size_t> at(choices.size(), 0);
+    bool empty = std::any_of(choices.begin(), choices.end(), [](auto& c) { return c.empty(); });
+    while (!empty) {
+      for (std::size_t i = 0; i < choices.size(); ++i) args[i] = choices[i][at[i]];
+      const bool listed = std::any_of(given.begin(), given.end(), [&](const auto& g) {
+        return g.predicate == p && g.args == args;
+      });
+      // Atoms over fixtures and robots only are facts of the scene: nothing can change them.
+      std::optional<SenseCall> call = listed ? std::nullopt : sensor.call(p, args);
+      const bool movable =
+          call && std::any_of(call->bodies.begin(), call->bodies.end(), [&](BodyIndex b) {
+            return world.role(b) == model::BodyRole::Object;
+          });
+      if (movable) {
+        model::GroundLiteral lit;
+        lit.predicate = p;
+        lit.args = args;
+        lit.negated = true;
+        out.push_back(lit);
+      }
+      std::size_t i = 0;
+      for (; i < at.size(); ++i) {
+        if (++at[i] < choices[i].size()) break;
+        at[i] = 0;
+      }
+      if (i == at.size()) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+RealizeResult realizeState(sim::World& world, const PredicateSensor& sensor,
+                           const std::vector<model::GroundLiteral>& literals,
+                           const RealizeOptions& options) {
+  const model::Domain& domain = sensor.domain();
+  const model::TaskSet& set = sensor.taskSet();
+  RealizeContext ctx(world, sensor.tolerances(), options.seed);
+  RealizeResult result;
+
+  std::vector<model::GroundLiteral> wanted = literals;
+  if (options.closed_world) {
+    for (model::GroundLiteral& l : allOtherAtoms(world, sensor, literals)) wanted.push_back(std::move(l));
+  }
+
+  std::vector<Item> items;
+  for (const model::GroundLiteral& lit : wanted) {
+    std::optional<SenseCall> call = sensor.call(lit.predicate, lit.args);
+    if (!call) {
+      result.problems.push_back(domain.toString(lit, set) + " cannot be sensed");
+      continue;
+    }
+    items.push_back(Item{lit, *call});
+  }
+  // Supports first: x's depth is one more than the depth of what it is asked to rest on.
+  std::map<BodyIndex, BodyIndex> support;
+  for (const Item& item : items) {
+    if (item.call.sense->support_relation && !item.literal.negated) {
+      support[item.call.bodies[0]] = item.call.bodies[1];
+    }
+  }
+  for (Item& item : items) {
+    if (!item.call.sense->support_relation) continue;
+    BodyIndex b = item.call.bodies[1];
+    for (std::size_t guard = 0; support.count(b) && guard < support.size(); ++guard) {
+      ++item.depth;
+      b = support[b];
+    }
+    item.region = isRegion(world, item.call.bodies[1]);
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    auto key = [](const Item& i) {
+      return std::make_tuple(i.call.sense->stage, i.literal.negated, i.depth, !i.region);
+    };
+    return key(a) < key(b);
+  });
+
+  for (const Item& item : items) {
+    if (!item.call.sense->realize) {
+      if (sensor.evaluate(world, item.call) == item.literal.negated) {
+        ctx.fail("no realizer for " + item.call.sense->name);
+      }
+      continue;
+    }
+    item.call.sense->realize(ctx, item.call.bodies, !item.literal.negated);
+  }
+  if (options.settle_time > 0) world.settle(options.settle_time);
+
+  for (const std::string& p : ctx.problems()) result.problems.push_back(p);
+  for (const Item& item : items) {
+    if (sensor.evaluate(world, item.call) == item.literal.negated) {
+      model::GroundLiteral positive = item.literal;
+      positive.negated = false;
+      result.problems.push_back(domain.toString(positive, set) + " reads " +
+                                (item.literal.negated ? "true" : "false") + " after the set-up");
+    }
+  }
+  result.ok = result.problems.empty();
+  return result;
+}
+
+}  // namespace btgc::sense

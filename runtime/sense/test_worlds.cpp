@@ -1,0 +1,69 @@
+#include "runtime/sense/test_worlds.h"
+
+#include <doctest/doctest.h>
+
+#include <sstream>
+
+#include "compiler/base/file_system.h"
+#include "compiler/check/check.h"
+#include "compiler/diagnostics/diagnostics.h"
+
+namespace btgc::sense::testing {
+
+Example::Example(const std::string& file) {
+  RealFileSystem fs;
+  DiagnosticSink diags;
+  CheckOptions options;
+  options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
+  CheckResult result =
+      Check(std::string(BTGC_SOURCE_ROOT) + "/examples/" + file, fs, sources, options, diags);
+  for (const Diagnostic& d : diags.diagnostics()) {
+    if (d.severity == Severity::Error) FAIL_CHECK(d.message);
+  }
+  REQUIRE(result.domain);
+  domain = result.domain;
+  REQUIRE(!domain->task_sets.empty());
+  set = &domain->task_sets[0];
+  scene = &domain->scenes.at(set->scene);
+  robots = sim::loadSceneRobots(*scene, fs, sources, diags);
+  REQUIRE(!diags.hasErrors());
+}
+
+std::unique_ptr<sim::World> Example::world() const {
+  DiagnosticSink diags;
+  std::unique_ptr<sim::World> w = sim::World::build(*domain, *scene, robots, diags);
+  for (const Diagnostic& d : diags.diagnostics()) FAIL_CHECK(d.message);
+  REQUIRE(w);
+  return w;
+}
+
+model::ObjectIndex Example::object(const std::string& name) const {
+  std::optional<model::ObjectIndex> o = set->findObject(domain->symbols.find(name));
+  REQUIRE_MESSAGE(o, "no object " << name);
+  return *o;
+}
+
+sim::BodyIndex Example::body(const std::string& name) const {
+  return set->objects[object(name)].scene_body;
+}
+
+model::GroundLiteral Example::literal(const std::string& text) const {
+  model::GroundLiteral lit;
+  std::string rest = text;
+  if (rest.rfind("not ", 0) == 0) {
+    lit.negated = true;
+    rest = rest.substr(4);
+  }
+  const std::size_t open = rest.find('(');
+  std::optional<model::PredicateId> p = domain->findPredicate(rest.substr(0, open));
+  REQUIRE_MESSAGE(p, "no predicate in " << text);
+  lit.predicate = *p;
+  std::istringstream args(rest.substr(open + 1, rest.find(')') - open - 1));
+  for (std::string arg; std::getline(args, arg, ',');) {
+    arg.erase(0, arg.find_first_not_of(' '));
+    lit.args.push_back(object(arg));
+  }
+  return lit;
+}
+
+}  // namespace btgc::sense::testing

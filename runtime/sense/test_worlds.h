@@ -1,0 +1,30 @@
+// Test-only: a checked example (examples/*.btg) and fresh worlds built from its scene.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/base/source.h"
+#include "compiler/model/domain.h"
+#include "runtime/sim/world.h"
+
+namespace btgc::sense::testing {
+
+struct Example {
+  SourceMap sources;
+  std::shared_ptr<const model::Domain> domain;
+  const model::TaskSet* set = nullptr;
+  const model::Scene* scene = nullptr;
+  sim::RobotModels robots;
+
+  // examples/<file> checked with the stdlib; its first task set. Fails the test on errors.
+  explicit Example(const std::string& file);
+  std::unique_ptr<sim::World> world() const;  // fresh from the scene
+  model::ObjectIndex object(const std::string& name) const;
+  sim::BodyIndex body(const std::string& name) const;
+  // "On(a, b)" -> a ground literal of the task set ("not On(a, b)" negated).
+  model::GroundLiteral literal(const std::string& text) const;
+};
+
+}  // namespace btgc::sense::testing
