@@ -3,7 +3,6 @@
 #include "compiler/driver/driver.h"
 
 #include <functional>
-#include <map>
 #include <memory>
 #include <ostream>
 
@@ -35,7 +34,7 @@ class CommandRegistry {
     auto options = std::make_shared<Options>();
     storage_.push_back(options);
     CLI::App* command = app.add_subcommand(name, description);
-    command->footer("\nExamples:\n" + examples);
+    command->footer("Examples:\n" + examples);
     command->callback([this, options, run] {
       selected_ = [this, options, run] { return run(*options, context_); };
     });
@@ -51,31 +50,52 @@ class CommandRegistry {
   std::function<int()> selected_;
 };
 
+// A flag whose value is one of a few words, stored as the matching enum value. (CLI11's own
+// enum mapping shows integers in --help and in its error messages.)
+template <typename Enum>
+CLI::Option* addChoice(CLI::App* command, const std::string& flag, Enum& target,
+                       std::vector<std::pair<std::string, Enum>> choices,
+                       const std::string& help) {
+  std::string names;
+  for (const auto& [name, value] : choices) names += (names.empty() ? "" : "|") + name;
+  CLI::Validator one_of(
+      [choices, names](std::string& value) -> std::string {
+        for (const auto& choice : choices)
+          if (value == choice.first) return "";
+        return "'" + value + "' is not one of " + names;
+      },
+      "");
+  return command
+      ->add_option_function<std::string>(
+          flag,
+          [&target, choices](const std::string& value) {
+            for (const auto& [name, enum_value] : choices)
+              if (value == name) target = enum_value;
+          },
+          help)
+      ->check(one_of)
+      ->type_name(names);
+}
+
 // The flags shared by every command that compiles .btg files (CompileOptions).
 void addCompileFlags(CLI::App* command, CompileOptions& options) {
-  static const std::map<std::string, DiagnosticFormat> formats{
-      {"text", DiagnosticFormat::Text},
-      {"json", DiagnosticFormat::Json},
-      {"sarif", DiagnosticFormat::Sarif}};
-  static const std::map<std::string, ColorMode> colors{
-      {"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}};
-  command->add_option("--diagnostics-format", options.format,
-                      "How diagnostics are written: text (stderr), json or sarif (stdout)")
-      ->transform(CLI::CheckedTransformer(formats))
-      ->default_str("text");
+  addChoice(command, "--diagnostics-format", options.format,
+            {{"text", DiagnosticFormat::Text},
+             {"json", DiagnosticFormat::Json},
+             {"sarif", DiagnosticFormat::Sarif}},
+            "How diagnostics are written: text on stderr (the default), json or sarif on stdout");
   command->add_option("-I,--import-dir", options.import_dirs,
                       "Search DIR for imports, after the importing file's folder (repeatable)")
       ->type_name("DIR")
       ->allow_extra_args(false);
   command->add_flag("--werror", options.werror, "Treat warnings as errors (and exit 1)");
   command->add_option("--max-file-size", options.max_file_bytes,
-                      "Refuse (E004) files larger than this many bytes")
+                      "Refuse (E004) files larger than this many bytes (default 64 MiB)")
       ->type_name("BYTES")
-      ->check(CLI::PositiveNumber)
-      ->default_str(std::to_string(options.max_file_bytes));
-  command->add_option("--color", options.color, "Colour text diagnostics: auto, always, never")
-      ->transform(CLI::CheckedTransformer(colors))
-      ->default_str("auto");
+      ->check(CLI::PositiveNumber.description(""));
+  addChoice(command, "--color", options.color,
+            {{"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}},
+            "Colour text diagnostics: auto (when stderr is a terminal), always or never");
 }
 
 // Every subcommand is registered here, in the order `btgc --help` lists them. To add one:
@@ -90,13 +110,11 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
         "  btgc check --dump=model examples/cover.btg\n"
         "  btgc check --diagnostics-format=sarif examples/*.btg > btgc.sarif\n",
         RunCheck);
-    static const std::map<std::string, DumpKind> dumps{{"ast", DumpKind::Ast},
-                                                       {"model", DumpKind::Model}};
     command->add_option("files", options.files, ".btg files to check")
         ->required()
         ->type_name("FILE");
-    command->add_option("--dump", options.dump, "Print the AST or the checked model on stdout")
-        ->transform(CLI::CheckedTransformer(dumps));
+    addChoice(command, "--dump", options.dump, {{"ast", DumpKind::Ast}, {"model", DumpKind::Model}},
+              "Print the AST or the checked model of each FILE on stdout");
     addCompileFlags(command, options.compile);
   }
   {
@@ -135,7 +153,7 @@ int Run(const std::vector<std::string>& args, const FileSystem& fs, std::ostream
   CLI::App app("btgc: a compiler for behavior-tree grounding (.btg files)", "btgc");
   app.set_version_flag("--version", std::string("btgc ") + Version(), "Print the version");
   app.require_subcommand(1);
-  app.footer("\nExit codes: 0 ok, 1 errors in the input, 2 usage, 3 grounding incomplete, "
+  app.footer("Exit codes: 0 ok, 1 errors in the input, 2 usage, 3 grounding incomplete, "
              "4 task failed at run time, 5 internal error.\nRun 'btgc COMMAND --help' for a "
              "command's options and examples.");
   registerSubcommands(app, registry);

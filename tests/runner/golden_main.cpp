@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include "compiler/driver/driver.h"
@@ -77,6 +78,11 @@ std::string problems(const GoldenFile& test, const fs::path& path, const Output&
     report += "exit code " + std::to_string(output.exit_code) + ", but the file name " +
               (expect_failure ? "starts" : "does not start") +
               " with `fail_` (a test is named fail_ exactly when the run fails)\n";
+  // `path: error[E...]` without a line and column: a diagnostic without a valid span (a bug).
+  static const std::regex unlocated(R"(^[^ :]+: (error|warning)\[[EW][0-9]+\]: )");
+  for (const std::string& line : output.err)
+    if (std::regex_search(line, unlocated))
+      report += "a diagnostic without a location (an internal bug): " + line + "\n";
   if (std::string diff = diffLines(test.expected(Stream::Stdout), output.out); !diff.empty())
     report += "stdout differs (- expected, + actual):\n" + diff;
   if (std::string diff = diffLines(test.expected(Stream::Stderr), output.err); !diff.empty())
