@@ -7,9 +7,10 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(btgc_ground STATIC
-  state.cpp schema.cpp evidence.cpp induce.cpp consistency.cpp policy_sampler.cpp trial_pool.cpp
+  state.cpp schema.cpp evidence.cpp induce.cpp consistency.cpp contrast.cpp policy_sampler.cpp
+  trial_pool.cpp
   grounding_context.cpp start_states.cpp verifier.cpp refiner.cpp completeness.cpp
-  contextual_proposer.cpp cache.cpp ground.cpp)
+  contextual_proposer.cpp cache.cpp ground.cpp report.cpp)
 target_link_libraries(btgc_ground PUBLIC btgc_plan btgc_model Threads::Threads
                                   PRIVATE nlohmann_json::nlohmann_json)
 
@@ -19,7 +20,7 @@ target_link_libraries(btgc_ground_testing PUBLIC btgc_ground)
 
 if(TARGET btgc_check)
   add_executable(btgc_ground_test ground_test_main.cpp testing/ground_test_util.cpp
-    ground_test.cpp)
+    ground_test.cpp refiner_test.cpp)
   target_link_libraries(btgc_ground_test PRIVATE btgc_ground btgc_ground_testing btgc_check
                                                  doctest::doctest)
   target_compile_definitions(btgc_ground_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")

@@ -223,6 +223,8 @@ class ContextualProposer : public ModelProposer {
       if (budget < kTargetedTrials || ctx.stopRequested()) break;
       SchemaState& s = ctx.schemas[o.schema];
       if (contains(s.required_add, o.lifted)) continue;
+      // A written precondition that requires the literal: this action cannot be what adds it.
+      if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
       Literal absent = o.lifted;
       absent.negated = true;
       std::vector<Literal> holds{absent};

@@ -44,7 +44,7 @@ TrialStats statsOf(const GroundingContext& ctx, std::uint32_t schema, const Acti
     ++st.trials;
     const TrialResult& r = j.record->result;
     if (!r.realized) {
-      ++st.unrealized;
+      if (st.unrealized++ == 0 && !r.problems.empty()) st.unrealized_problem = r.problems.front();
       continue;
     }
     if (!r.policy_succeeded) ++st.policy_failures;
@@ -62,9 +62,7 @@ void senseInitialStates(GroundingContext& ctx) {
     TrialRequest r;
     r.task_set = t;
     r.action = "sense the initial state";
-    r.randomize_others = false;
-    for (model::PredicateId p = 0; p < ctx.vocabulary.size(); ++p)
-      if (ctx.vocabulary[p]) r.closed.push_back(p);
+    r.randomize_others = false;  // and nothing forced false: the world shows what it has
     State declared = initialState(set);
     for (const Atom& a : declared.atoms())
       if (ctx.observable[a.predicate]) r.start.push_back(toLiteral(a));
@@ -92,7 +90,13 @@ void senseInitialStates(GroundingContext& ctx) {
       if (!wanted.holds(a))
         ctx.notes.push_back("task set " + name + ": the world senses " + atomText(ctx.domain, set, a) +
                             ", which init does not declare");
-    ctx.addPool(t, result.start, "sensed initial state", true);
+    // Trials start from the initial state as sensed (a complete arrangement), not as declared.
+    for (PoolState& p : ctx.pool)
+      if (p.task_set == t && p.origin == "init") {
+        p.state = result.start;
+        p.origin = "init (sensed)";
+        p.sensed = true;
+      }
   }
 }
 

@@ -40,7 +40,7 @@ struct GroundOptions {
   std::uint64_t seed = 1;
   unsigned jobs = 1;               // trials in parallel
   std::size_t max_trials = 12;     // N_max: trials per candidate model before refinement
-  std::size_t confirmations = 3;   // consistent trials from distinct starts that verify a model
+  std::size_t confirmations = 4;   // consistent trials from distinct starts that verify a model
   double min_success_rate = 0.75;  // of the trials with the chosen hyperparameters
   std::size_t max_feedback_cycles = 6;  // plan -> propose rounds after the first
   std::size_t max_refinements = 4; // per schema
@@ -78,6 +78,7 @@ struct TrialStats {
   std::size_t consistent = 0;        // ... and ended consistent with the final model
   std::size_t policy_failures = 0;   // a primitive failed
   std::size_t unrealized = 0;        // the start could not be set up
+  std::string unrealized_problem;    // the first reason one could not
   double rate() const { return applicable ? double(consistent) / double(applicable) : 0; }
 };
 

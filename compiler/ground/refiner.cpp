@@ -14,13 +14,6 @@ std::string fraction(std::size_t a, std::size_t b) {
   return std::to_string(a) + "/" + std::to_string(b);
 }
 
-bool mentionsPredicate(const ActionModel& m, model::PredicateId p) {
-  for (const auto* clause : {&m.pre, &m.add, &m.del})
-    for (const Literal& l : *clause)
-      if (l.predicate == p) return true;
-  return false;
-}
-
 // The trials the refinement reasons about: this template's, with the incumbent hyperparameters
 // when there is one (so that a bad setting is not mistaken for a missing precondition).
 std::vector<std::size_t> relevantTrials(const GroundingContext& ctx, std::uint32_t schema,
@@ -88,65 +81,9 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   }
 
   // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
-  if (!good.empty() && !bad.empty() && decl.params.size() > 0) {
-    const LiteralSpace& space = s.space;
-    std::vector<std::vector<bool>> start_good, start_bad;
-    auto liftedStart = [&](const JudgedTrial* j) {
-      return lift(ctx.domain, decl, space, *j->record, ctx.vocabulary).start;
-    };
-    for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
-    for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
-    std::vector<bool> excluded(bad.size(), false);
-    while (std::count(excluded.begin(), excluded.end(), false) > 0) {
-      struct Choice {
-        std::size_t literal = 0;
-        bool negated = false;
-        std::size_t removes = 0;
-        int preference = 0;
-      };
-      std::optional<Choice> best;
-      for (std::size_t l = 0; l < space.literals.size(); ++l) {
-        for (bool negated : {false, true}) {
-          Literal cand = space.literals[l];
-          cand.negated = negated;
-          if (contains(next.pre, cand)) continue;
-          bool all_good = std::all_of(start_good.begin(), start_good.end(),
-                                      [&](const std::vector<bool>& st) { return st[l] != negated; });
-          if (!all_good) continue;
-          std::size_t removes = 0;
-          for (std::size_t b = 0; b < bad.size(); ++b)
-            if (!excluded[b] && start_bad[b][l] == negated) ++removes;
-          if (removes == 0) continue;
-          // Prefer predicates the model already talks about, then positive literals.
-          int preference = (mentionsPredicate(next, cand.predicate) ? 2 : 0) + (negated ? 0 : 1);
-          if (!best || removes > best->removes ||
-              (removes == best->removes && preference > best->preference))
-            best = Choice{l, negated, removes, preference};
-        }
-      }
-      if (!best) break;
-      Literal lit = space.literals[best->literal];
-      lit.negated = best->negated;
-      // The evidence over every applicable trial.
-      std::size_t with = 0, with_ok = 0, without = 0, without_ok = 0;
-      for (std::size_t g = 0; g < good.size(); ++g) {
-        bool holds = start_good[g][best->literal] != best->negated;
-        (holds ? with : without) += 1;
-        (holds ? with_ok : without_ok) += 1;
-      }
-      for (std::size_t b = 0; b < bad.size(); ++b) {
-        bool holds = start_bad[b][best->literal] != best->negated;
-        (holds ? with : without) += 1;
-        if (holds) continue;
-        excluded[b] = true;
-      }
-      next.pre.push_back(lit);
-      std::string text = literalText(ctx.domain, decl, lit);
-      change("added precondition", text,
-             lifted_head + " ended consistent in " + fraction(with_ok, with) + " trials where " +
-                 text + " held at the start and in " + fraction(without_ok, without) +
-                 " where it did not");
-    }
+  for (const PreconditionEvidence& p : missingPreconditions(ctx, schema, next, judged)) {
+    next.pre.push_back(p.literal);
+    change("added precondition", literalText(ctx.domain, decl, p.literal), p.evidence);
   }
 
   // ---- wrong effects: nothing was ever consistent, but the policy did run through

@@ -92,66 +92,113 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       pooled.push_back(std::move(c));
     }
   }
+  // One candidate per situation (the least tried first, then the richest).
   std::sort(pooled.begin(), pooled.end(), [](const Candidate& a, const Candidate& b) {
     if (a.tried != b.tried) return a.tried < b.tried;
     if (a.richness != b.richness) return a.richness > b.richness;
     return a.tie < b.tie;
   });
-  // One start per situation before any repeats.
-  std::vector<Start> from_pool;
+  std::vector<Candidate> from_pool;
   std::set<std::pair<std::uint32_t, std::vector<bool>>> taken;
-  for (const Candidate& c : pooled) {
+  for (Candidate& c : pooled) {
     const model::TaskSet& set = ctx.taskSet(c.start.task_set);
     State st;
     for (const model::GroundLiteral& l : c.start.literals) st.insert(toAtom(l));
-    if (!taken.insert({c.start.task_set, situation(ctx.domain, set, s.space, st, c.start.binding)})
-             .second)
-      continue;
-    from_pool.push_back(c.start);
+    if (taken.insert({c.start.task_set, situation(ctx.domain, set, s.space, st, c.start.binding)})
+            .second)
+      from_pool.push_back(std::move(c));
   }
 
-  // Random scenarios: the literals under a random binding, everything else left to the runner.
-  std::vector<Start> random;
-  std::vector<std::pair<std::uint32_t, std::vector<ObjectIndex>>> choices;
+  // Random scenarios: the literals under a binding, everything else left to the runner.
+  std::vector<Candidate> random;
   for (auto& [t, bs] : all_bindings)
-    for (auto& b : bs) choices.push_back({t, b});
-  std::shuffle(choices.begin(), choices.end(), rng);
-  for (const auto& [t, b] : choices) {
-    Start st;
-    st.task_set = t;
-    st.binding = b;
-    bool ok = true;
-    for (const Literal& lit : query.holds) {
-      std::optional<Atom> atom = groundLiteral(lit, b, ctx.domain, ctx.taskSet(t));
-      if (!atom) {
-        ok = ok && lit.negated;
+    for (const std::vector<ObjectIndex>& b : bs) {
+      Candidate c;
+      c.start.task_set = t;
+      c.start.binding = b;
+      bool ok = true;
+      for (const Literal& lit : query.holds) {
+        std::optional<Atom> atom = groundLiteral(lit, b, ctx.domain, ctx.taskSet(t));
+        if (!atom) {
+          ok = ok && lit.negated;
+          continue;
+        }
+        if (!ctx.observable[atom->predicate]) continue;  // the runner cannot arrange it
+        model::GroundLiteral g = toLiteral(*atom, lit.negated);
+        for (const model::GroundLiteral& other : c.start.literals)
+          ok = ok && !(other.predicate == g.predicate && other.args == g.args &&
+                       other.negated != g.negated);
+        c.start.literals.push_back(std::move(g));
+      }
+      if (!ok) continue;
+      c.start.randomize_others = true;
+      c.start.origin = "random scenario";
+      c.tie = tie(rng);
+      random.push_back(std::move(c));
+    }
+
+  // Greedy picks: objects not yet tried in a parameter first, so that successive trials bind
+  // every object (the one out of reach too) before any binding repeats.
+  std::vector<std::set<ObjectIndex>> used(decl.params.size());
+  for (std::size_t id : s.trials)
+    for (std::size_t i = 0; i < ctx.log[id].binding.size() && i < used.size(); ++i)
+      used[i].insert(ctx.log[id].binding[i]);
+  auto novelty = [&](const Candidate& c) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < c.start.binding.size() && i < used.size(); ++i)
+      n += used[i].count(c.start.binding[i]) == 0;
+    return n;
+  };
+  auto take = [&](std::vector<Candidate>& from, std::vector<bool>& done) -> std::optional<Start> {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      if (done[i]) continue;
+      if (!best) {
+        best = i;
         continue;
       }
-      if (!ctx.observable[atom->predicate]) continue;  // the runner cannot arrange it
-      st.literals.push_back(toLiteral(*atom, lit.negated));
+      const Candidate &a = from[i], &b = from[*best];
+      if (a.tried != b.tried) {
+        if (a.tried < b.tried) best = i;
+        continue;
+      }
+      std::size_t na = novelty(a), nb = novelty(b);
+      if (na != nb) {
+        if (na > nb) best = i;
+        continue;
+      }
+      if (a.richness != b.richness) {
+        if (a.richness > b.richness) best = i;
+        continue;
+      }
+      if (a.tie < b.tie) best = i;
     }
-    if (!ok) continue;
-    st.randomize_others = true;
-    st.origin = "random scenario";
-    random.push_back(std::move(st));
-  }
+    if (!best) return std::nullopt;
+    done[*best] = true;
+    const Start& st = from[*best].start;
+    for (std::size_t i = 0; i < st.binding.size() && i < used.size(); ++i) used[i].insert(st.binding[i]);
+    return st;
+  };
 
   std::vector<Start> out;
   std::size_t want_random = static_cast<std::size_t>(query.random_fraction * query.count + 0.5);
   if (from_pool.empty()) want_random = query.count;
-  std::size_t pool_i = 0, random_i = 0;
-  while (out.size() < query.count && (pool_i < from_pool.size() || random_i < random.size())) {
-    bool take_random = random_i < random.size() &&
-                       (pool_i >= from_pool.size() || random_i < want_random);
-    if (take_random) {
-      out.push_back(random[random_i++ % random.size()]);
+  std::vector<bool> pool_done(from_pool.size(), false), random_done(random.size(), false);
+  std::size_t taken_random = 0;
+  while (out.size() < query.count) {
+    bool prefer_random = taken_random < want_random;
+    std::optional<Start> next = prefer_random ? take(random, random_done) : take(from_pool, pool_done);
+    if (next) {
+      taken_random += prefer_random;
     } else {
-      out.push_back(from_pool[pool_i++]);
+      next = prefer_random ? take(from_pool, pool_done) : take(random, random_done);
+      if (next) taken_random += !prefer_random;
     }
+    if (!next) break;
+    out.push_back(std::move(*next));
   }
   // Few situations: repeat them (a repeat is still a new physical trial).
-  for (std::size_t k = 0; out.size() < query.count && !(from_pool.empty() && random.empty()); ++k)
-    out.push_back(!from_pool.empty() ? from_pool[k % from_pool.size()] : random[k % random.size()]);
+  for (std::size_t k = 0; !out.empty() && out.size() < query.count; ++k) out.push_back(out[k]);
   return out;
 }
 

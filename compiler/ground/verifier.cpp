@@ -23,85 +23,6 @@ double errorSum(const TrialResult& r) {
 
 }  // namespace
 
-std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t schema,
-                                     const ActionModel& model,
-                                     const std::vector<std::size_t>& trial_ids) {
-  std::vector<JudgedTrial> out;
-  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
-  for (std::size_t id : trial_ids) {
-    const TrialRecord& r = ctx.log.at(id);
-    out.push_back({&r, judge(ctx.domain, decl, model, r, ctx.vocabulary)});
-  }
-  return out;
-}
-
-std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t schema,
-                                      const ActionModel& model,
-                                      const std::vector<JudgedTrial>& judged) {
-  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
-  struct Count {
-    std::size_t deleted = 0, opportunities = 0;
-    std::string example;
-    Literal pattern;
-  };
-  std::map<std::string, Count> counts;
-  auto patternOf = [&](const Atom& a, const std::vector<ObjectIndex>& binding)
-      -> std::optional<Literal> {
-    const model::Predicate& pred = ctx.domain.predicates.at(a.predicate);
-    Literal p;
-    p.predicate = a.predicate;
-    bool bound = false;
-    for (std::size_t i = 0; i < a.args.size(); ++i) {
-      auto it = std::find(binding.begin(), binding.end(), a.args[i]);
-      if (it != binding.end() &&
-          ctx.domain.isSubtype(decl.params[it - binding.begin()].type.object_type,
-                               pred.params[i].type.object_type)) {
-        p.args.push_back(Term{Term::Kind::Param, static_cast<std::uint32_t>(it - binding.begin()), {}});
-        bound = true;
-      } else {
-        p.args.push_back(Term{Term::Kind::Wildcard, 0, {}});
-      }
-    }
-    if (!bound) return std::nullopt;
-    return p;
-  };
-  for (const JudgedTrial& j : judged) {
-    if (!j.verdict.consistent) continue;
-    const model::TaskSet& set = ctx.taskSet(j.record->task_set);
-    std::map<std::string, bool> seen_here;
-    for (const Atom& a : j.verdict.undeclared_deletes) {
-      std::optional<Literal> p = patternOf(a, j.record->binding);
-      if (!p) continue;
-      std::string key = literalText(ctx.domain, decl, *p);
-      if (seen_here[key]) continue;
-      seen_here[key] = true;
-      Count& c = counts[key];
-      c.pattern = *p;
-      ++c.deleted;
-      if (c.example.empty()) c.example = atomText(ctx.domain, set, a);
-    }
-    // Opportunities: the pattern matched an atom at the start (whether or not it was deleted).
-    for (auto& [key, c] : counts) {
-      if (seen_here.count(key)) {
-        ++c.opportunities;
-        continue;
-      }
-      for (const Atom& a : j.record->result.start.atoms())
-        if (matches(c.pattern, a, j.record->binding, ctx.domain, set)) {
-          ++c.opportunities;
-          break;
-        }
-    }
-  }
-  std::vector<StaleBelief> out;
-  for (auto& [key, c] : counts) {
-    if (c.deleted < 2 || c.deleted * 10 < c.opportunities * 6) continue;
-    if (contains(model.del, c.pattern)) continue;
-    out.push_back({c.pattern, c.deleted, c.opportunities, c.example});
-  }
-  return out;
-}
-
 VerificationOutcome verify(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model) {
   VerificationOutcome out;
   SchemaState& s = ctx.schemas.at(schema);
@@ -172,7 +93,21 @@ VerificationOutcome verify(GroundingContext& ctx, std::uint32_t schema, const Ac
       bool enough = consistent >= opt.confirmations;
       bool reliable = applicable > 0 && double(consistent) >= opt.min_success_rate * double(applicable);
       if (enough && reliable) {
-        std::vector<StaleBelief> stale = staleBeliefs(ctx, schema, model, judgeTrials(ctx, schema, model, own));
+        std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, own);
+        // A failure that a literal of the start explains is systematic, however rare.
+        if (consistent < applicable) {
+          std::vector<JudgedTrial> with_incumbent;
+          for (const JudgedTrial& j : judged)
+            if (j.record->hyperparameters == *incumbent) with_incumbent.push_back(j);
+          std::vector<PreconditionEvidence> missing =
+              missingPreconditions(ctx, schema, model, with_incumbent);
+          if (!missing.empty()) {
+            out.why = "inconsistent in " + std::to_string(applicable - consistent) + " of " +
+                      std::to_string(applicable) + " trials: " + missing.front().evidence;
+            return out;
+          }
+        }
+        std::vector<StaleBelief> stale = staleBeliefs(ctx, schema, model, judged);
         if (!stale.empty()) {
           out.why = "the policy also makes " + stale.front().example + " false (" +
                     std::to_string(stale.front().deleted) + "/" +

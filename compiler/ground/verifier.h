@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "compiler/ground/consistency.h"
+#include "compiler/ground/contrast.h"
 #include "compiler/ground/grounding_context.h"
 
 namespace btgc::ground {
@@ -27,26 +27,5 @@ struct VerificationOutcome {
 };
 
 VerificationOutcome verify(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model);
-
-// Per trial of the schema, the verdict against `model` (for the refiner and the statistics).
-struct JudgedTrial {
-  const TrialRecord* record = nullptr;
-  TrialVerdict verdict;
-};
-std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t schema,
-                                     const ActionModel& model,
-                                     const std::vector<std::size_t>& trial_ids);
-
-// Changes the model does not declare but the policy makes in most consistent trials: atoms it
-// keeps believing although they became false. Returned as patterns over the parameters
-// (`_` for objects the action does not bind), each with how often it happened.
-struct StaleBelief {
-  model::Literal pattern;
-  std::size_t deleted = 0, opportunities = 0;
-  std::string example;  // "On(a, plate)"
-};
-std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t schema,
-                                      const ActionModel& model,
-                                      const std::vector<JudgedTrial>& judged);
 
 }  // namespace btgc::ground

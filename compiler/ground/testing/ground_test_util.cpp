@@ -21,7 +21,10 @@ std::shared_ptr<const model::Domain> checkText(const std::string& text) {
   CheckResult result = Check(root, fs, sources, options, diagnostics);
   if (!result.domain) {
     std::ostringstream out;
-    for (const Diagnostic& d : diagnostics.diagnostics()) out << info(d.kind).code << " ";
+    for (const Diagnostic& d : diagnostics.diagnostics()) {
+      LineCol at = d.span.valid() ? sources.file(d.span.file).lineCol(d.span.begin) : LineCol{};
+      out << "\n  " << info(d.kind).code << " line " << at.line << ": " << d.message;
+    }
     throw std::runtime_error("the test domain does not check: " + out.str());
   }
   return result.domain;

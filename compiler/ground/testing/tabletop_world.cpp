@@ -249,6 +249,15 @@ bool randomizeRest(const TabletopModel& m, Arrangement& w, std::mt19937_64& rng)
     if (options.empty()) return false;
     w.place[x] = pick(options, rng);
   }
+  // A second free hand sometimes holds an object already held (a dual-arm grasp).
+  for (ObjectIndex x = 0; x < m.size(); ++x) {
+    if (w.place[x].kind != Place::Kind::Held) continue;
+    for (ObjectIndex arm = 0; arm < m.size(); ++arm)
+      if (m.isArm(arm) && m.handEmpty(w, arm) && std::uniform_int_distribution<int>(0, 2)(rng) == 0) {
+        w.place[x].holders.push_back(arm);
+        std::sort(w.place[x].holders.begin(), w.place[x].holders.end());
+      }
+  }
   for (ObjectIndex c = 0; c < m.size(); ++c)
     if (m.isContainer(c) && std::uniform_int_distribution<int>(0, 1)(rng)) w.open[c] = !w.open[c];
   return true;

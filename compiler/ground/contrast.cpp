@@ -1,0 +1,189 @@
+#include "compiler/ground/contrast.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+
+namespace btgc::ground {
+
+using model::Literal;
+using model::ObjectIndex;
+using model::Term;
+
+std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                     const ActionModel& model,
+                                     const std::vector<std::size_t>& trial_ids) {
+  std::vector<JudgedTrial> out;
+  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
+  for (std::size_t id : trial_ids) {
+    const TrialRecord& r = ctx.log.at(id);
+    out.push_back({&r, judge(ctx.domain, decl, model, r, ctx.vocabulary)});
+  }
+  return out;
+}
+
+std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t schema,
+                                      const ActionModel& model,
+                                      const std::vector<JudgedTrial>& judged) {
+  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
+  struct Count {
+    std::size_t deleted = 0, opportunities = 0;
+    std::string example;
+    Literal pattern;
+  };
+  std::map<std::string, Count> counts;
+  auto patternOf = [&](const Atom& a, const std::vector<ObjectIndex>& binding)
+      -> std::optional<Literal> {
+    const model::Predicate& pred = ctx.domain.predicates.at(a.predicate);
+    Literal p;
+    p.predicate = a.predicate;
+    bool bound = false;
+    for (std::size_t i = 0; i < a.args.size(); ++i) {
+      auto it = std::find(binding.begin(), binding.end(), a.args[i]);
+      if (it != binding.end() &&
+          ctx.domain.isSubtype(decl.params[it - binding.begin()].type.object_type,
+                               pred.params[i].type.object_type)) {
+        p.args.push_back(Term{Term::Kind::Param, static_cast<std::uint32_t>(it - binding.begin()), {}});
+        bound = true;
+      } else {
+        p.args.push_back(Term{Term::Kind::Wildcard, 0, {}});
+      }
+    }
+    if (!bound) return std::nullopt;
+    return p;
+  };
+  for (const JudgedTrial& j : judged) {
+    if (!j.verdict.consistent) continue;
+    const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+    std::map<std::string, bool> seen_here;
+    for (const Atom& a : j.verdict.undeclared_deletes) {
+      std::optional<Literal> p = patternOf(a, j.record->binding);
+      if (!p) continue;
+      std::string key = literalText(ctx.domain, decl, *p);
+      if (seen_here[key]) continue;
+      seen_here[key] = true;
+      Count& c = counts[key];
+      c.pattern = *p;
+      ++c.deleted;
+      if (c.example.empty()) c.example = atomText(ctx.domain, set, a);
+    }
+    // Opportunities: the pattern matched an atom at the start (whether or not it was deleted).
+    for (auto& [key, c] : counts) {
+      if (seen_here.count(key)) {
+        ++c.opportunities;
+        continue;
+      }
+      for (const Atom& a : j.record->result.start.atoms())
+        if (matches(c.pattern, a, j.record->binding, ctx.domain, set)) {
+          ++c.opportunities;
+          break;
+        }
+    }
+  }
+  std::vector<StaleBelief> out;
+  for (auto& [key, c] : counts) {
+    if (c.deleted < 2 || c.deleted * 10 < c.opportunities * 6) continue;
+    if (contains(model.del, c.pattern)) continue;
+    out.push_back({c.pattern, c.deleted, c.opportunities, c.example});
+  }
+  return out;
+}
+
+namespace {
+
+std::string fraction(std::size_t a, std::size_t b) {
+  return std::to_string(a) + "/" + std::to_string(b);
+}
+
+bool mentionsPredicate(const ActionModel& m, model::PredicateId p) {
+  for (const auto* clause : {&m.pre, &m.add, &m.del})
+    for (const Literal& l : *clause)
+      if (l.predicate == p) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
+                                                       std::uint32_t schema,
+                                                       const ActionModel& model,
+                                                       const std::vector<JudgedTrial>& judged) {
+  std::vector<PreconditionEvidence> out;
+  const SchemaState& s = ctx.schemas.at(schema);
+  const model::ActionSchema& decl = s.schema.decl;
+  std::vector<const JudgedTrial*> good, bad;
+  for (const JudgedTrial& j : judged) {
+    if (!j.verdict.applicable) continue;
+    (j.verdict.consistent ? good : bad).push_back(&j);
+  }
+  if (good.empty() || bad.empty() || decl.params.empty()) return out;
+  std::string lifted_head = ctx.domain.nameOf(decl.name) + "(";
+  for (std::size_t i = 0; i < decl.params.size(); ++i)
+    lifted_head += (i ? ", " : "") + ctx.domain.nameOf(decl.params[i].name);
+  lifted_head += ")";
+  ActionModel next = model;
+  // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
+  {
+    const LiteralSpace& space = s.space;
+    std::vector<std::vector<bool>> start_good, start_bad;
+    auto liftedStart = [&](const JudgedTrial* j) {
+      return lift(ctx.domain, decl, space, *j->record, ctx.vocabulary).start;
+    };
+    for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
+    for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
+    std::vector<bool> excluded(bad.size(), false);
+    while (std::count(excluded.begin(), excluded.end(), false) > 0) {
+      struct Choice {
+        std::size_t literal = 0;
+        bool negated = false;
+        std::size_t removes = 0;
+        int preference = 0;
+      };
+      std::optional<Choice> best;
+      for (std::size_t l = 0; l < space.literals.size(); ++l) {
+        for (bool negated : {false, true}) {
+          Literal cand = space.literals[l];
+          cand.negated = negated;
+          if (contains(next.pre, cand)) continue;
+          bool all_good = std::all_of(start_good.begin(), start_good.end(),
+                                      [&](const std::vector<bool>& st) { return st[l] != negated; });
+          if (!all_good) continue;
+          std::size_t removes = 0;
+          for (std::size_t b = 0; b < bad.size(); ++b)
+            if (!excluded[b] && start_bad[b][l] == negated) ++removes;
+          if (removes == 0) continue;
+          // Prefer predicates the model already talks about, then positive literals.
+          int preference = (mentionsPredicate(next, cand.predicate) ? 2 : 0) + (negated ? 0 : 1);
+          if (!best || removes > best->removes ||
+              (removes == best->removes && preference > best->preference))
+            best = Choice{l, negated, removes, preference};
+        }
+      }
+      if (!best) break;
+      Literal lit = space.literals[best->literal];
+      lit.negated = best->negated;
+      // The evidence over every applicable trial.
+      std::size_t with = 0, with_ok = 0, without = 0, without_ok = 0;
+      for (std::size_t g = 0; g < good.size(); ++g) {
+        bool holds = start_good[g][best->literal] != best->negated;
+        (holds ? with : without) += 1;
+        (holds ? with_ok : without_ok) += 1;
+      }
+      for (std::size_t b = 0; b < bad.size(); ++b) {
+        bool holds = start_bad[b][best->literal] != best->negated;
+        (holds ? with : without) += 1;
+        if (holds) continue;
+        excluded[b] = true;
+      }
+      next.pre.push_back(lit);
+      std::string text = literalText(ctx.domain, decl, lit);
+      out.push_back({lit, lifted_head + " ended consistent in " + fraction(with_ok, with) +
+                              " trials where " + text + " held at the start and in " +
+                              fraction(without_ok, without) + " where it did not"});
+    }
+  }
+
+  return out;
+}
+
+}  // namespace btgc::ground

@@ -1,0 +1,48 @@
+// Reading execution contexts: each trial judged against a model, and what the contrast between
+// consistent and inconsistent trials says about the model (used by the verifier to tell a
+// systematic failure from noise, and by the refiner to repair the model).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/ground/consistency.h"
+#include "compiler/ground/grounding_context.h"
+
+namespace btgc::ground {
+
+// Per trial of the schema, the verdict against `model` (for the refiner and the statistics).
+struct JudgedTrial {
+  const TrialRecord* record = nullptr;
+  TrialVerdict verdict;
+};
+std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                     const ActionModel& model,
+                                     const std::vector<std::size_t>& trial_ids);
+
+// Changes the model does not declare but the policy makes in most consistent trials: atoms it
+// keeps believing although they became false. Returned as patterns over the parameters
+// (`_` for objects the action does not bind), each with how often it happened.
+struct StaleBelief {
+  model::Literal pattern;
+  std::size_t deleted = 0, opportunities = 0;
+  std::string example;  // "On(a, plate)"
+};
+std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t schema,
+                                      const ActionModel& model,
+                                      const std::vector<JudgedTrial>& judged);
+
+// Literals over the parameters that held at the start of every consistent trial and were false at
+// the start of inconsistent ones, chosen greedily until no inconsistent trial would still start
+// where pre holds. Each comes with its evidence ("Stack(r, x, s) ended consistent in 9/9 trials
+// where Clear(s) held at the start and in 0/7 where it did not").
+struct PreconditionEvidence {
+  model::Literal literal;
+  std::string evidence;
+};
+std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
+                                                       std::uint32_t schema,
+                                                       const ActionModel& model,
+                                                       const std::vector<JudgedTrial>& judged);
+
+}  // namespace btgc::ground

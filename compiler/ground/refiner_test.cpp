@@ -1,0 +1,236 @@
+// The refiner repairs each of the paper's Table-3 defects from execution evidence alone (through
+// Ground(), against the symbolic tabletop, whose hidden physics has the failure each defect
+// relies on).
+#include "compiler/ground/refiner.h"
+#include "compiler/ground/report.h"
+
+#include <doctest/doctest.h>
+
+#include "compiler/ground/testing/ground_test_util.h"
+#include "compiler/ground/testing/tabletop_world.h"
+
+namespace btgc::ground {
+namespace {
+
+using testing::checkText;
+using testing::FakeTrialRunner;
+using testing::TabletopRules;
+using testing::TabletopWorld;
+
+struct Grounded {
+  std::shared_ptr<const model::Domain> domain;
+  GroundResult result;
+
+  const GroundedAction& action(const std::string& name) const {
+    for (const GroundedAction& a : result.actions)
+      if (a.schema.name(*domain) == name) return a;
+    FAIL("no action " << name);
+    return result.actions.front();
+  }
+  std::string model(const std::string& name) const {
+    const GroundedAction& a = action(name);
+    return modelText(*result.domain, a.schema.decl, a.model);
+  }
+  bool refined(const std::string& action, const std::string& kind, const std::string& change) const {
+    for (const Refinement& r : result.refinements)
+      if (r.action == action && r.kind == kind && r.change == change) return true;
+    return false;
+  }
+  std::string refinements() const { return reportText(result, {}, {false}); }
+};
+
+Grounded ground(const std::string& text, TabletopRules rules = {}, std::uint64_t seed = 1) {
+  Grounded g{checkText(text), {}};
+  TabletopWorld world(*g.domain, rules);
+  FakeTrialRunner runner(world);
+  GroundOptions options;
+  options.seed = seed;
+  g.result = Ground(*g.domain, runner, options);
+  return g;
+}
+
+const char* kContainers = R"(
+domain storage;
+import "std/manipulation.btg";
+type container : surface keypoints(handle);
+type item : movable;
+sense test_inside(x: movable, c: container);
+sense test_open(c: container);
+predicate In(x: movable, c: container) sense test_inside(x, c);
+predicate IsOpen(c: container) sense test_open(c);
+
+policy put_in(r: arm, x: movable, c: container) {
+  reach(r, above(c.top, 10cm), 0deg);
+  open(r);
+  retreat(r, 10cm);
+}
+policy open_container(r: arm, c: container) {
+  reach(r, c.handle, 0deg);
+  close(r);
+  retreat(r, 10cm);
+  open(r);
+}
+
+scene room {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.2m, 4cm) at (0.5, 0, -0.02);
+  fixture cabinet: container = box(30cm, 30cm, 30cm) at (0.5, 0.4, 0.15);
+  object apple: item = box(4cm, 4cm, 4cm) at (0.45, -0.15, 0.02) mass 0.1kg;
+}
+
+tasks Storage in room {
+  init: HandEmpty(panda), On(apple, table), Clear(apple);
+  task store: goal In(apple, cabinet);
+}
+
+action Pick(r: arm, x: item, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Open(r: arm, c: container) {
+  pre: HandEmpty(r);
+  add: IsOpen(c);
+  policy: open_container;
+}
+)";
+
+TEST_CASE("PutIn missing IsOpen(container): the precondition is added") {
+  Grounded g = ground(std::string(kContainers) + R"(
+action PutIn(r: arm, x: item, c: container) {
+  pre: Holding(r, x);
+  add: In(x, c), HandEmpty(r);
+  del: Holding(r, x);
+  policy: put_in;
+}
+)");
+  INFO(g.refinements());
+  CHECK(g.result.complete);
+  CHECK(g.action("PutIn").status == ActionStatus::Verified);
+  CHECK(g.model("PutIn").find("IsOpen(c)") != std::string::npos);
+  CHECK(g.refined("PutIn", "added precondition", "IsOpen(c)"));
+}
+
+TEST_CASE("Stack missing Clear(y): the precondition is added") {
+  Grounded g = ground(testing::blocksWith(R"(
+action Pick(r: arm, x: block, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Stack(r: arm, x: block, s: block) {
+  pre: Holding(r, x);
+  add: On(x, s), HandEmpty(r);
+  del: Holding(r, x), Clear(s);
+  policy: place_on;
+}
+)"));
+  INFO(g.refinements());
+  CHECK(g.result.complete);
+  CHECK(g.refined("Stack", "added precondition", "Clear(s)"));
+}
+
+TEST_CASE("dual-arm Lift missing the second Holding: the precondition is added") {
+  Grounded g = ground(R"(
+domain dual;
+import "std/manipulation.btg";
+type box_item : movable;
+policy carry_together(r1: arm, r2: arm, x: movable, s: surface) {
+  lift(r1, 10cm);
+  lift(r2, 10cm);
+  open(r1);
+  open(r2);
+}
+policy grasp_left(r1: arm, x: movable) { open(r1); reach(r1, x.grasp, 0deg); close(r1); }
+policy grasp_right(r2: arm, x: movable) { open(r2); reach(r2, x.grasp, 0deg); close(r2); }
+scene bench {
+  robot left: arm = urdf("robots/panda.urdf") at (0, 0.4, 0);
+  robot right: arm = urdf("robots/panda.urdf") at (0, -0.4, 0);
+  fixture table: place = box(1.0m, 1.6m, 4cm) at (0.5, 0, -0.02);
+  fixture shelf: place = box(40cm, 40cm, 4cm) at (0.6, 0, 0.3);
+  object big: box_item = box(30cm, 20cm, 20cm) at (0.5, 0, 0.1) mass 8kg;
+}
+tasks DualLift in bench {
+  init: HandEmpty(left), HandEmpty(right), On(big, table), Clear(big);
+  task up: goal On(big, shelf);
+}
+action GraspLeft(r1: arm, x: box_item, s: surface) {
+  pre: HandEmpty(r1), On(x, s), Clear(x);
+  add: Holding(r1, x);
+  del: HandEmpty(r1), On(x, s);
+  policy: grasp_left;
+}
+action GraspRight(r2: arm, x: box_item) {
+  pre: HandEmpty(r2), Clear(x);
+  add: Holding(r2, x);
+  del: HandEmpty(r2);
+  policy: grasp_right;
+}
+action Lift(r1: arm, r2: arm, x: box_item, s: surface) {
+  pre: Holding(r1, x);
+  add: On(x, s), HandEmpty(r1), HandEmpty(r2);
+  del: Holding(r1, x), Holding(r2, x);
+  policy: carry_together;
+}
+)",
+                      [] {
+                        TabletopRules rules;
+                        rules.heavy = {"big"};
+                        return rules;
+                      }());
+  INFO(g.refinements());
+  CHECK(g.refined("Lift", "added precondition", "Holding(r2, x)"));
+  CHECK(g.model("Lift").find("Holding(r2, x)") != std::string::npos);
+}
+
+TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
+  Grounded g = ground(testing::blocksWith(R"(
+action Pick(r: arm, x: block, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+)") + R"(
+tasks Reach in table_top {
+  init: HandEmpty(panda), On(a, table), On(b, table), On(c, table), On(d, table),
+        Clear(a), Clear(b), Clear(c), Clear(d), InReach(panda, a), InReach(panda, b),
+        InReach(panda, c), InReach(panda, table);
+  task hold: goal Holding(panda, b);
+}
+)",
+                      [] {
+                        TabletopRules rules;
+                        rules.out_of_reach = {{"panda", "d"}};
+                        return rules;
+                      }());
+  INFO(g.refinements());
+  CHECK(g.refined("Pick", "added precondition", "InReach(r, x)"));
+}
+
+TEST_CASE("Put with a stale On(x, old) belief: a wildcard delete is added") {
+  Grounded g = ground(testing::coverWith(R"(
+policy pick_and_place(r: arm, x: movable, s: surface) {
+  open(r);
+  reach(r, x.grasp, 0deg);
+  close(r);
+  reach(r, above(place_point(x, s), 2cm), 0deg);
+  open(r);
+}
+action Put(r: arm, x: block, s: place) {
+  pre: HandEmpty(r), Clear(x), Clear(s);
+  add: On(x, s);
+  del: Clear(s);
+  policy: pick_and_place;
+}
+)"));
+  INFO(g.refinements());
+  CHECK(g.refined("Put", "added stale delete", "On(x, _)"));
+  CHECK(g.model("Put").find("del: On(x, _)") != std::string::npos);
+  CHECK(g.result.complete);
+}
+
+}  // namespace
+}  // namespace btgc::ground
