@@ -130,7 +130,7 @@ PlanningContext BuildContext(const GroundingResult& grounding, const TaskAnalysi
     FrontierCondition frontier;
     frontier.cost_to_goal = search.nodes[node].g;
     frontier.dead_end = search.nodes[node].status == SearchNode::Status::DeadEnd;
-    for (FactId f : search.facts(node)) {
+    for (FactId f : readingOrder(task, search.facts(node))) {
       frontier.condition.push_back(task.literal(f));
       if (in_init[f]) continue;
       frontier.unmet.push_back(task.literal(f));

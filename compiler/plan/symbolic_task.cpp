@@ -67,6 +67,17 @@ model::GroundLiteral SymbolicTask::literal(FactId fact) const {
   return lit;
 }
 
+std::vector<FactId> readingOrder(const SymbolicTask& task, std::vector<FactId> facts) {
+  std::sort(facts.begin(), facts.end(), [&](FactId a, FactId b) {
+    const Fact& x = task.facts[a];
+    const Fact& y = task.facts[b];
+    if (x.predicate != y.predicate) return x.predicate < y.predicate;
+    if (x.args != y.args) return x.args < y.args;
+    return x.negated < y.negated;
+  });
+  return facts;
+}
+
 std::string validate(const SymbolicTask& task) {
   const std::size_t n = task.facts.size();
   for (std::size_t f = 0; f < n; ++f) {

@@ -57,6 +57,9 @@ struct SymbolicTask {
   model::GroundLiteral literal(FactId fact) const;  // the model literal a fact stands for
 };
 
+// `facts` in the order people read them: by predicate, then arguments, positives first.
+std::vector<FactId> readingOrder(const SymbolicTask& task, std::vector<FactId> facts);
+
 // Checks the invariants the planner relies on (ids in range, lists sorted and unique, complements
 // paired, del disjoint from add). Returns an empty string when the task is well-formed.
 std::string validate(const SymbolicTask& task);

@@ -54,18 +54,6 @@ class TreeBuilder {
   Kind sequence() const { return options_.reactive ? Kind::ReactiveSequence : Kind::Sequence; }
   Kind fallback() const { return options_.reactive ? Kind::ReactiveFallback : Kind::Fallback; }
 
-  std::vector<FactId> sortedFacts(std::vector<FactId> facts) const {
-    // Readable order: by predicate, then arguments, positives first.
-    std::sort(facts.begin(), facts.end(), [&](FactId a, FactId b) {
-      const Fact& x = task_.facts[a];
-      const Fact& y = task_.facts[b];
-      if (x.predicate != y.predicate) return x.predicate < y.predicate;
-      if (x.args != y.args) return x.args < y.args;
-      return x.negated < y.negated;
-    });
-    return facts;
-  }
-
   model::BtNode leaf(FactId f) const {
     const Fact& fact = task_.facts[f];
     model::BtNode n;
@@ -86,7 +74,7 @@ class TreeBuilder {
 
   // Appends the condition leaves of `facts` to `out`.
   void appendConditions(const std::vector<FactId>& facts, std::vector<model::BtNode>& out) const {
-    for (FactId f : sortedFacts(facts)) out.push_back(leaf(f));
+    for (FactId f : readingOrder(task_, facts)) out.push_back(leaf(f));
   }
 
   // A condition as one node: a single leaf, or a (non-reactive: leaves never run) Sequence.
