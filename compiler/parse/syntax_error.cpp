@@ -1,6 +1,7 @@
 #include "compiler/parse/syntax_error.h"
 
 #include <algorithm>
+#include <cstring>
 #include <set>
 
 #include "BtgParser.h"
@@ -263,7 +264,7 @@ bool introducesSomething(std::size_t type) {
 }
 
 bool newlineBetween(const std::string& text, std::uint32_t begin, std::uint32_t end) {
-  return end > begin && text.find('\n', begin) < end;
+  return end > begin && std::memchr(text.data() + begin, '\n', end - begin) != nullptr;
 }
 
 // The innermost bracket of the kind `close` still open before token `upto` (global index).
