@@ -172,13 +172,13 @@ class AstBuilder {
     a.name = name(d->name());
     a.params = params(d->params());
     a.span = span(d);
-    bool have_policy = false;
+    std::optional<Span> policy_clause;  // the first `policy:` clause
     for (auto* clause : d->clause()) {
       if (auto* c = dynamic_cast<BtgParser::LiteralClauseContext*>(clause)) {
         const std::string kind = text(c->kind);
         std::optional<ast::LiteralList>& slot = kind == "pre" ? a.pre : kind == "add" ? a.add : a.del;
         if (slot) {
-          duplicateClause(c->kind, kind, a.name.text);
+          duplicateClause(c->kind, kind, a.name.text, slot->span);
           continue;
         }
         ast::LiteralList list;
@@ -187,15 +187,15 @@ class AstBuilder {
         list.span = span(c);
         slot = std::move(list);
       } else if (auto* c = dynamic_cast<BtgParser::PolicyClauseContext*>(clause)) {
-        if (have_policy) {
-          duplicateClause(c->POLICY()->getSymbol(), "policy", a.name.text);
+        if (policy_clause) {
+          duplicateClause(c->POLICY()->getSymbol(), "policy", a.name.text, *policy_clause);
           continue;
         }
-        have_policy = true;
+        policy_clause = span(c);
         a.policies = names(c->policies);
       } else if (auto* c = dynamic_cast<BtgParser::CostClauseContext*>(clause)) {
         if (a.cost) {
-          duplicateClause(c->COST()->getSymbol(), "cost", a.name.text);
+          duplicateClause(c->COST()->getSymbol(), "cost", a.name.text, a.cost_span);
           continue;
         }
         a.cost = number(c->NUMBER()->getSymbol()).value;
@@ -205,9 +205,11 @@ class AstBuilder {
     return a;
   }
 
-  void duplicateClause(antlr4::Token* keyword, const std::string& kind, const std::string& action) {
-    diagnostics_.report(DiagnosticKind::DuplicateClause, span(keyword), {kind, action}).hint =
-        "merge the two lists into one clause";
+  void duplicateClause(antlr4::Token* keyword, const std::string& kind, const std::string& action,
+                       Span first) {
+    Diagnostic& d = diagnostics_.report(DiagnosticKind::DuplicateClause, span(keyword), {kind, action});
+    d.hint = "merge them into one clause; the first one is used";
+    d.notes.push_back({first, "first written here"});
   }
 
   // ---------- policies and expressions

@@ -148,6 +148,8 @@ TEST_CASE("a clause given twice is reported and the first one kept") {
   CHECK(p.messages() ==
         "3:3: E048 'pre' appears more than once in action 'A'\n"
         "5:3: E048 'cost' appears more than once in action 'A'\n");
+  REQUIRE(p.diagnostics.diagnostics()[0].notes.size() == 1);
+  CHECK(p.where(p.diagnostics.diagnostics()[0].notes[0].span) == "2:3");
   const auto& a = *declsOf<ast::ActionDecl>(p.ast)[0];
   CHECK(a.pre->literals[0].predicate.text == "X");
   CHECK(*a.cost == 1);
