@@ -8,10 +8,11 @@ endif()
 find_package(CLI11 REQUIRED CONFIG)
 
 add_library(btgc_driver STATIC
-    driver.cpp driver_context.cpp environment.cpp check_command.cpp lint_command.cpp)
+    driver.cpp driver_context.cpp environment.cpp check_command.cpp lint_command.cpp
+    plan_command.cpp export_command.cpp)
 target_link_libraries(btgc_driver
     PUBLIC btgc_diagnostics btgc_base
-    PRIVATE btgc_check btgc_parse btgc_ast btgc_model CLI11::CLI11)
+    PRIVATE btgc_check btgc_parse btgc_ast btgc_model btgc_plan btgc_emit btgc_bt CLI11::CLI11)
 target_compile_definitions(btgc_driver PRIVATE
     BTGC_VERSION="${PROJECT_VERSION}"
     BTGC_SOURCE_STDLIB="${BTGC_SOURCE_ROOT}/stdlib")

@@ -11,6 +11,8 @@
 #include "compiler/driver/check_command.h"
 #include "compiler/driver/driver_context.h"
 #include "compiler/driver/lint_command.h"
+#include "compiler/driver/export_command.h"
+#include "compiler/driver/plan_command.h"
 
 namespace btgc::driver {
 namespace {
@@ -132,6 +134,77 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
                         "Never report this warning (code or name; repeatable)")
         ->type_name("W0xx")
         ->allow_extra_args(false);
+    addCompileFlags(command, options.compile);
+  }
+  {
+    auto [options, command] = registry.add<PlanCommandOptions>(
+        app, "plan", "Plan a behavior tree for each task from the declared action models",
+        "  btgc plan examples/blocks.btg\n"
+        "  btgc plan examples/blocks.btg --task hard --format xml -o hard.xml\n"
+        "  btgc plan examples/cook_meal.btg --all --search greedy --tree path\n"
+        "  btgc plan domain.btg --tasks Kitchen --task breakfast --simulate --stats\n"
+        "Exit 3 when a task has no tree (its planning context on stderr says why).\n",
+        RunPlan);
+    command->add_option("file", options.file, "The .btg file")->required()->type_name("FILE");
+    command->add_option("--tasks", options.selection.task_set,
+                        "Plan only this task set (needed when a task name is in several)")
+        ->type_name("SET");
+    command->add_option("--task", options.selection.tasks, "Plan only this task (repeatable)")
+        ->type_name("T")
+        ->allow_extra_args(false);
+    command->add_flag("--all", options.all, "Plan every task (the default)");
+    addChoice(command, "--search", options.search,
+              {{"ucs", plan::SearchMode::Ucs}, {"astar", plan::SearchMode::AStar},
+               {"greedy", plan::SearchMode::Greedy}, {"weighted", plan::SearchMode::Weighted}},
+              "Search: ucs (optimal, OBTEA; the default), astar (optimal, h_max), greedy "
+              "(h_add, fastest) or weighted (g + W*h_add)");
+    command->add_option("--weight", options.weight, "W for --search weighted (default 2)")
+        ->type_name("W");
+    addChoice(command, "--tree", options.tree,
+              {{"explored", plan::TreeScope::Explored}, {"path", plan::TreeScope::Path}},
+              "explored: every expanded condition, reacts to more states (the default); "
+              "path: only the solution's conditions, the smallest tree");
+    addChoice(command, "--format", options.format,
+              {{"text", TreeFormat::Text}, {"xml", TreeFormat::Xml}, {"dot", TreeFormat::Dot},
+               {"json", TreeFormat::Json}},
+              "Output: text, xml (BehaviorTree.CPP v4), dot or json; default from -o's "
+              "extension, else text");
+    command->add_option("-o,--output", options.output, "Write the trees to OUT (atomically)")
+        ->type_name("OUT");
+    command->add_option("--max-expansions", options.max_expansions,
+                        "Give up a task after N expanded conditions (default: no limit)")
+        ->type_name("N");
+    command->add_flag("--simulate", options.simulate,
+                      "Tick each tree against the symbolic model; exit 4 if one fails");
+    command->add_flag("--stats", options.stats, "Print grounding and search statistics on stderr");
+    addCompileFlags(command, options.compile);
+  }
+  {
+    auto [options, command] = registry.add<ExportCommandOptions>(
+        app, "export", "Write PDDL, BehaviorTree.CPP XML, DOT or JSON files into a directory",
+        "  btgc export examples/blocks.btg --pddl -o out/\n"
+        "  btgc export examples/cover.btg --xml --dot -o out/\n",
+        RunExport);
+    command->add_option("file", options.file, "The .btg file")->required()->type_name("FILE");
+    command->add_option("-o,--output", options.output_dir, "The directory to write into")
+        ->required()
+        ->type_name("DIR");
+    command->add_flag("--pddl", options.pddl, "domain.pddl and <TaskSet>-<task>.pddl");
+    command->add_flag("--xml", options.xml, "<TaskSet>.xml (BehaviorTree.CPP v4)");
+    command->add_flag("--dot", options.dot, "<TaskSet>.dot (Graphviz)");
+    command->add_flag("--json", options.json, "<TaskSet>.json (trees, plans, contexts)");
+    command->add_option("--tasks", options.selection.task_set, "Trees of this task set only")
+        ->type_name("SET");
+    command->add_option("--task", options.selection.tasks, "Trees of this task only (repeatable)")
+        ->type_name("T")
+        ->allow_extra_args(false);
+    addChoice(command, "--search", options.search,
+              {{"ucs", plan::SearchMode::Ucs}, {"astar", plan::SearchMode::AStar},
+               {"greedy", plan::SearchMode::Greedy}, {"weighted", plan::SearchMode::Weighted}},
+              "Search for the trees (see btgc plan --help)");
+    addChoice(command, "--tree", options.tree,
+              {{"explored", plan::TreeScope::Explored}, {"path", plan::TreeScope::Path}},
+              "Tree scope (see btgc plan --help)");
     addCompileFlags(command, options.compile);
   }
 }
