@@ -19,10 +19,21 @@ add_custom_command(
   COMMENT "Generating the .btg lexer and parser from grammar/Btg.g4"
   VERBATIM)
 
+# clang 14 rejects the 4.9 runtime's Vocabulary.h (a const member without initializer makes its
+# defaulted constructor deleted there); the fuzz build, which needs clang, uses a patched copy.
+set(BTG_ANTLR_INCLUDE_DIR "${ANTLR4_INCLUDE_DIR}")
+if(BTGC_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(BTG_ANTLR_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/antlr4-runtime-clang")
+  file(COPY "${ANTLR4_INCLUDE_DIR}/" DESTINATION "${BTG_ANTLR_INCLUDE_DIR}")
+  file(READ "${BTG_ANTLR_INCLUDE_DIR}/Vocabulary.h" vocabulary)
+  string(REGEX REPLACE "(const _[a-zA-Z]+Names);" "\\1{};" vocabulary "${vocabulary}")
+  file(WRITE "${BTG_ANTLR_INCLUDE_DIR}/Vocabulary.h" "${vocabulary}")
+endif()
+
 # Generated code is not ours to fix: compile it with warnings off, in its own library.
 add_library(btgc_parse_grammar STATIC ${BTG_GENERATED_SOURCES})
 set_source_files_properties(${BTG_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
-target_include_directories(btgc_parse_grammar SYSTEM PUBLIC "${BTG_GENERATED_DIR}" "${ANTLR4_INCLUDE_DIR}")
+target_include_directories(btgc_parse_grammar SYSTEM PUBLIC "${BTG_GENERATED_DIR}" "${BTG_ANTLR_INCLUDE_DIR}")
 target_link_libraries(btgc_parse_grammar PUBLIC antlr4_shared)
 
 add_library(btgc_parse STATIC
@@ -38,3 +49,14 @@ add_executable(btgc_parse_test
 target_link_libraries(btgc_parse_test PRIVATE btgc_parse doctest::doctest)
 target_compile_definitions(btgc_parse_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_parse_test)
+
+# Coverage-guided fuzzing of Parse() (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DBTGC_FUZZ=ON
+if(BTGC_FUZZ)
+  set(BTGC_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(btgc_parse PRIVATE ${BTGC_FUZZ_FLAGS})
+  target_compile_options(btgc_parse_grammar PRIVATE ${BTGC_FUZZ_FLAGS})
+  add_executable(btgc_parse_fuzz parse_fuzz.cpp)
+  target_compile_options(btgc_parse_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(btgc_parse_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(btgc_parse_fuzz PRIVATE btgc_parse)
+endif()
