@@ -21,6 +21,9 @@ using parse::Token;
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 28;
 // Beyond this nesting even a large stack is at risk, whatever the options say.
 constexpr std::size_t kHardNestingLimit = 1000;
+// ANTLR's parse tree costs a few hundred bytes per token while a declaration is parsed; beyond
+// this a declaration (in practice: generated garbage) is refused rather than risking the memory.
+constexpr std::size_t kMaxDeclarationTokens = std::size_t{1} << 20;
 // After this many syntax errors the rest of the file is most likely not .btg at all.
 constexpr std::size_t kMaxSyntaxErrors = 100;
 
@@ -253,6 +256,15 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
                          {"too many syntax errors; the rest of the file is not parsed"})
           .hint = "is this a .btg file?";
       break;
+    }
+    if (range.end - range.begin > kMaxDeclarationTokens) {
+      diagnostics.report(DiagnosticKind::SyntaxError, Span{file, first.begin, first.end},
+                         {"this declaration is too large to parse: " +
+                          std::to_string(range.end - range.begin) + " tokens, the limit is " +
+                          std::to_string(kMaxDeclarationTokens)})
+          .hint = "split it into smaller declarations";
+      ++syntax_errors;
+      continue;
     }
     if (const Token* deep = firstTooDeep(tokens, range, nesting_limit)) {
       diagnostics.report(DiagnosticKind::NestingTooDeep, Span{file, deep->begin, deep->end},

@@ -97,6 +97,13 @@ TEST_CASE("a 10 MB line parses with clean diagnostics") {
   CHECK(name.spansAreValid());
   CHECK(name.diagnostics.diagnostics()[0].message.size() < 200);  // the name is clipped
 
+  std::string init = "tasks T { init: On(a, b)";
+  for (int i = 0; i < 200'000; ++i) init += ", On(a, b)";
+  Parsed huge = Parsed::text(init + "; }\ntype a;\n");
+  CHECK(huge.messages() ==
+        "1:1: E013 this declaration is too large to parse: 1400013 tokens, the limit is 1048576\n");
+  CHECK(huge.ast.decls.size() == 1);
+
   std::string many;
   for (int i = 0; i < 100'000; ++i) many += "type a; ";
   Parsed decls = Parsed::text(many + "type");
