@@ -4,13 +4,13 @@
 //   2. Planning: a 10 cm straight-line descent (IK every cm + spline + timing).
 //   3. One pick-and-place trial: std top_grasp(panda, a) then place_on(panda, a, b) through the
 //      PolicyRunner in the Simbody world, at two control rates. Target: >= 10x real time.
+#include <urdf_parser/urdf_parser.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
-
-#include <urdf_parser/urdf_parser.h>
 
 #include "compiler/check/check.h"
 #include "runtime/arm/policy_runner.h"
@@ -34,8 +34,8 @@ arm::KinematicChain pandaChain() {
   const std::string path = std::string(BTGC_SOURCE_ROOT) + "/stdlib/robots/panda.urdf";
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   std::string error;
-  auto chain = model ? arm::KinematicChain::fromUrdf(*model, "panda_link0", "tcp", &error)
-                     : std::nullopt;
+  auto chain =
+      model ? arm::KinematicChain::fromUrdf(*model, "panda_link0", "tcp", &error) : std::nullopt;
   if (!chain) throw std::runtime_error("cannot load the Panda chain: " + error);
   return *chain;
 }
@@ -60,9 +60,10 @@ void benchIk(const arm::KinematicChain& chain) {
     attempts += r.attempts;
   }
   const double cold = seconds(start) / n;
-  std::printf("IK cold (random reachable targets, ready-pose seed): %d/%d solved, %.3f ms mean, "
-              "%.3f ms worst, %.1f attempts mean\n",
-              solved, n, cold * 1e3, worst * 1e3, static_cast<double>(attempts) / n);
+  std::printf(
+      "IK cold (random reachable targets, ready-pose seed): %d/%d solved, %.3f ms mean, "
+      "%.3f ms worst, %.1f attempts mean\n",
+      solved, n, cold * 1e3, worst * 1e3, static_cast<double>(attempts) / n);
 
   arm::JointVector q = readyPose();
   Eigen::Isometry3d target = chain.tipPose(q);
@@ -77,12 +78,15 @@ void benchIk(const arm::KinematicChain& chain) {
   std::printf("IK warm (1 mm steps along a path):                   %d/200 solved, %.4f ms mean\n",
               warm_ok, seconds(warm_start) / 200 * 1e3);
 
-  arm::IkResult above = arm::solveIk(chain, [] {
-    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-    p.linear() = arm::topDownOrientation(0);
-    p.translation() = Eigen::Vector3d(0.45, -0.1, 0.12);
-    return p;
-  }(), readyPose());
+  arm::IkResult above = arm::solveIk(
+      chain,
+      [] {
+        Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+        p.linear() = arm::topDownOrientation(0);
+        p.translation() = Eigen::Vector3d(0.45, -0.1, 0.12);
+        return p;
+      }(),
+      readyPose());
   Eigen::Isometry3d down = chain.tipPose(above.q);
   down.translation().z() -= 0.1;
   const auto plan_start = Clock::now();
@@ -152,12 +156,13 @@ void benchTrial(double control_period) {
   const arm::PolicyReport& placed = drive(put);
   const double wall = seconds(start), simulated = world->time() - t0;
   const Eigen::Vector3d pa = world->pose(a).translation(), pb = world->pose(b).translation();
-  std::printf("pick-and-place trial at %3.0f Hz control: %s/%s, %.2f s simulated in %.3f s wall "
-              "= %.1fx real time (arm layer %.1f%% of it; world build %.3f s); a rests %.1f mm off "
-              "b's centre, %.1f mm above its top\n",
-              1 / control_period, arm::stepStatusName(picked.status),
-              arm::stepStatusName(placed.status), simulated, wall, simulated / wall, 100 * in_arm / wall, build,
-              (pa - pb).head<2>().norm() * 1e3, (pa.z() - pb.z() - 0.04) * 1e3);
+  std::printf(
+      "pick-and-place trial at %3.0f Hz control: %s/%s, %.2f s simulated in %.3f s wall "
+      "= %.1fx real time (arm layer %.1f%% of it; world build %.3f s); a rests %.1f mm off "
+      "b's centre, %.1f mm above its top\n",
+      1 / control_period, arm::stepStatusName(picked.status), arm::stepStatusName(placed.status),
+      simulated, wall, simulated / wall, 100 * in_arm / wall, build,
+      (pa - pb).head<2>().norm() * 1e3, (pa.z() - pb.z() - 0.04) * 1e3);
 }
 
 }  // namespace

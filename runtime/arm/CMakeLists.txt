@@ -15,10 +15,10 @@ if(TARGET btgc_sim)
   add_library(btgc_arm STATIC
     arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp policy_runner.cpp)
   target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
+  list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
+                        arm_run_context_test.cpp)
   # Scenes are built in code with the simulation's own test helper.
-  list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp
-                        ${BTGC_SOURCE_ROOT}/runtime/sim/test_scenes.cpp)
-  list(APPEND arm_test_libs btgc_arm)
+  list(APPEND arm_test_libs btgc_arm btgc_sim_testing)
   # The end-to-end policy tests read the std templates and scenes through the checker.
   if(TARGET btgc_check)
     list(APPEND arm_tests policy_runner_test.cpp)

@@ -15,14 +15,14 @@ namespace btgc::arm {
 
 struct ArmOptions {
   MotionOptions motion;
-  double control_period = 0.005;       // s between setpoint updates (200 Hz)
-  double settle_time = 1.0;            // s a hand motion may take after its trajectory ends
-  double position_tolerance = 0.005;   // m: a hand motion has arrived when this close ...
-  double orientation_tolerance = 0.05; // rad (~3°) ... and this well aligned ...
-  double arrival_speed = 0.05;         // rad/s ... and every joint slower than this
-  double blocked_joint_error = 0.2;    // rad of tracking error that means the arm is blocked
-  double gripper_timeout = 2.0;        // s for open/close to finish
-  double gripper_stall_time = 0.15;    // s without finger motion that ends open/close
+  double control_period = 0.005;        // s between setpoint updates (200 Hz)
+  double settle_time = 1.0;             // s a hand motion may take after its trajectory ends
+  double position_tolerance = 0.005;    // m: a hand motion has arrived when this close ...
+  double orientation_tolerance = 0.05;  // rad (~3°) ... and this well aligned ...
+  double arrival_speed = 0.05;          // rad/s ... and every joint slower than this
+  double blocked_joint_error = 0.2;     // rad of tracking error that means the arm is blocked
+  double gripper_timeout = 2.0;         // s for open/close to finish
+  double gripper_stall_time = 0.15;     // s without finger motion that ends open/close
 };
 
 // One robot's kinematics in the world: the chain from its URDF root to its TCP, and where the

@@ -12,23 +12,23 @@
 namespace btgc::arm {
 
 struct IkOptions {
-  double damping = 0.02;               // λ of (J Jᵀ + λ² I)
-  double position_tolerance = 1e-4;    // m
-  double orientation_tolerance = 1e-3; // rad
-  int max_iterations = 150;            // per attempt
-  int restarts = 12;                   // random restarts after the warm start fails
-  double max_joint_step = 0.25;        // rad (or m) per iteration, so far targets do not overshoot
-  std::uint64_t seed = 1;              // the restarts' random source; same seed, same answer
+  double damping = 0.02;                // λ of (J Jᵀ + λ² I)
+  double position_tolerance = 1e-4;     // m
+  double orientation_tolerance = 1e-3;  // rad
+  int max_iterations = 150;             // per attempt
+  int restarts = 12;                    // random restarts after the warm start fails
+  double max_joint_step = 0.25;         // rad (or m) per iteration, so far targets do not overshoot
+  std::uint64_t seed = 1;               // the restarts' random source; same seed, same answer
 };
 
 struct IkResult {
   bool ok = false;
-  JointVector q;                  // the solution, or the closest configuration found
-  double position_error = 0;      // m, at q
-  double orientation_error = 0;   // rad, at q
-  int iterations = 0;             // total over all attempts
-  int attempts = 0;               // 1 = the warm start was enough
-  std::string reason;             // empty when ok; otherwise a sentence for the user
+  JointVector q;                 // the solution, or the closest configuration found
+  double position_error = 0;     // m, at q
+  double orientation_error = 0;  // rad, at q
+  int iterations = 0;            // total over all attempts
+  int attempts = 0;              // 1 = the warm start was enough
+  std::string reason;            // empty when ok; otherwise a sentence for the user
 };
 
 // Solves tipPose(q) = target (base frame) within the tolerances and the joint limits.

@@ -9,11 +9,10 @@
 // over the built-in meaning of its name.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "compiler/model/domain.h"
 #include "runtime/sim/world.h"

@@ -18,8 +18,8 @@ TEST_CASE("keypoints come from the body's current pose and shape") {
   b.robot("panda", {0, 0, 0});
   const sim::BodyIndex table = b.table();
   const sim::BodyIndex a = b.block("a", {0.45, -0.1, 0.02});
-  const sim::BodyIndex tall = b.box("tall", model::BodyRole::Object, {0.02, 0.04, 0.1},
-                                    {0.45, 0.1, 0.05}, 0.1);
+  const sim::BodyIndex tall =
+      b.box("tall", model::BodyRole::Object, {0.02, 0.04, 0.1}, {0.45, 0.1, 0.05}, 0.1);
   // A keypoint declared in the scene, 1 cm below the top of `tall`.
   b.scene.bodies[tall].keypoints.push_back({b.domain.symbols.intern("handle"), {0, 0, 0.04}});
   auto world = sim::testing::buildWorld(b);

@@ -1,21 +1,21 @@
 #include "runtime/arm/kinematic_chain.h"
 
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
 
 namespace btgc::arm {
 namespace {
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-  x.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  x.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   x.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return x;
 }
@@ -213,8 +213,7 @@ std::optional<std::string> findTcpLink(const urdf::ModelInterface& model, std::s
   std::vector<std::string> found;
   for (const urdf::LinkSharedPtr& link : links) {
     const std::string& n = link->name;
-    if (n == "tcp" || (n.size() > 4 && n.compare(n.size() - 4, 4, "_tcp") == 0))
-      found.push_back(n);
+    if (n == "tcp" || (n.size() > 4 && n.compare(n.size() - 4, 4, "_tcp") == 0)) found.push_back(n);
   }
   if (found.size() == 1) return found[0];
   if (error) {

@@ -7,12 +7,11 @@
 // about the tip origin's velocity point (the geometric Jacobian).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace urdf {
 class ModelInterface;
@@ -29,7 +28,7 @@ struct ChainJoint {
   Kind kind = Kind::Revolute;
   // From the previous moving joint's frame (or the base) to this joint's frame, at q = 0.
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in this joint's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          // unit, in this joint's frame
   double lower = -std::numeric_limits<double>::infinity();  // rad or m; continuous: infinite
   double upper = std::numeric_limits<double>::infinity();
   double max_velocity = 0;  // rad/s or m/s

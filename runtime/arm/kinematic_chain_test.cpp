@@ -1,8 +1,8 @@
 #include "runtime/arm/kinematic_chain.h"
 
-#include <random>
-
 #include <doctest/doctest.h>
+
+#include <random>
 
 #include "runtime/arm/test_robots.h"
 

@@ -14,9 +14,9 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
   const Eigen::Isometry3d start = chain.tipPose(q_start);
   const double length = positionError(start, target);
   const double turn = orientationError(start, target);
-  const int pieces = std::max(1, static_cast<int>(std::ceil(std::max(
-                                     length / options.waypoint_spacing,
-                                     turn / options.rotation_spacing))));
+  const int pieces =
+      std::max(1, static_cast<int>(std::ceil(std::max(length / options.waypoint_spacing,
+                                                      turn / options.rotation_spacing))));
   const Eigen::Quaterniond r0(start.linear()), r1(target.linear());
 
   std::vector<JointVector> knots{q_start};
@@ -76,8 +76,8 @@ MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
     candidate.target = target;
     candidate.trajectory.append(chain, JointPath({q_start, solved.q}), options.limits);
     candidate.final_ik = std::move(solved);
-    if (!plan.ok || planCost(chain, q_start, candidate, options) <
-                        planCost(chain, q_start, plan, options))
+    if (!plan.ok ||
+        planCost(chain, q_start, candidate, options) < planCost(chain, q_start, plan, options))
       plan = std::move(candidate);
   }
   if (plan.ok) plan.reason.clear();

@@ -19,12 +19,12 @@ namespace btgc::arm {
 struct MotionOptions {
   IkOptions ik;
   TrajectoryLimits limits;
-  double waypoint_spacing = 0.01;     // m between IK waypoints on a line
-  double rotation_spacing = 0.1;      // rad between waypoints when the hand turns
-  double max_rotation_speed = 1.0;    // rad/s of the hand along a line
-  double max_joint_jump = 0.35;       // rad between neighbouring waypoints; more = a flip
+  double waypoint_spacing = 0.01;          // m between IK waypoints on a line
+  double rotation_spacing = 0.1;           // rad between waypoints when the hand turns
+  double max_rotation_speed = 1.0;         // rad/s of the hand along a line
+  double max_joint_jump = 0.35;            // rad between neighbouring waypoints; more = a flip
   bool allow_joint_space_fallback = true;  // reach only
-  double motion_weight = 0.25;        // planCost: weight of the joint distance travelled
+  double motion_weight = 0.25;             // planCost: weight of the joint distance travelled
 };
 
 struct MotionPlan {
@@ -32,8 +32,8 @@ struct MotionPlan {
   JointTrajectory trajectory;
   bool straight_line = false;  // false: a joint-space move
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  IkResult final_ik;           // the solve for the target pose
-  std::string reason;          // when !ok: why, for the user (IK's reason when IK failed)
+  IkResult final_ik;   // the solve for the target pose
+  std::string reason;  // when !ok: why, for the user (IK's reason when IK failed)
 };
 
 // The hand moves from its pose at q_start to `target` along a straight line (orientation

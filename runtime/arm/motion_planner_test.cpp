@@ -32,13 +32,13 @@ TEST_CASE("a straight-line descent keeps the hand on the vertical line") {
   const double T = plan.trajectory.duration();
   for (int k = 0; k <= 200; ++k) {
     const Eigen::Isometry3d x = chain.tipPose(plan.trajectory.sample(T * k / 200).q);
-    worst_lateral = std::max(worst_lateral, (x.translation().head<2>() -
-                                             Eigen::Vector2d(0.45, -0.1)).norm());
+    worst_lateral =
+        std::max(worst_lateral, (x.translation().head<2>() - Eigen::Vector2d(0.45, -0.1)).norm());
     worst_tilt = std::max(worst_tilt, (x.linear().col(2) + Eigen::Vector3d::UnitZ()).norm());
     if (x.translation().z() > previous_z + 1e-6) monotone = false;
     previous_z = x.translation().z();
   }
-  CHECK(worst_lateral < 1e-3);   // between waypoints the spline stays within a millimetre
+  CHECK(worst_lateral < 1e-3);  // between waypoints the spline stays within a millimetre
   CHECK(worst_tilt < 0.02);
   CHECK(monotone);
   const Eigen::Isometry3d end = chain.tipPose(plan.trajectory.finalConfiguration());

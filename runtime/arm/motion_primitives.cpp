@@ -52,8 +52,8 @@ class HandMotion : public PrimitiveStep {
     outcome_.duration = elapsed_;
     measure(world);
     if (held_ && world.heldObject(robot_) != held_)
-      return finish(StepStatus::Failure, what_ + std::string(": dropped '") +
-                                             world.name(*held_) + "'");
+      return finish(StepStatus::Failure,
+                    what_ + std::string(": dropped '") + world.name(*held_) + "'");
     const JointVector q = world.q(robot_);
     const JointVector lag = (q - world.setpoint(robot_).q).cwiseAbs();
     int worst;
@@ -76,10 +76,10 @@ class HandMotion : public PrimitiveStep {
                          world.qdot(robot_).cwiseAbs().maxCoeff() <= options_->arrival_speed;
     if (arrived) return finish(StepStatus::Success);
     if (elapsed_ > trajectory_.duration() + options_->settle_time)
-      return finish(StepStatus::Failure,
-                    what_ + format(": timed out %.1f mm / %.1f deg from the target",
-                                   outcome_.position_error * 1e3,
-                                   outcome_.orientation_error * 180 / M_PI));
+      return finish(
+          StepStatus::Failure,
+          what_ + format(": timed out %.1f mm / %.1f deg from the target",
+                         outcome_.position_error * 1e3, outcome_.orientation_error * 180 / M_PI));
     return StepStatus::Running;
   }
 
@@ -203,17 +203,16 @@ class GripperMotion : public PrimitiveStep {
     if (open_) {
       if (there) return finish(StepStatus::Success);
       if (stopped)
-        return finish(StepStatus::Failure,
-                      format("open: the fingers stopped at %.1f mm of %.1f mm", width * 1e3,
-                             goal * 1e3));
+        return finish(StepStatus::Failure, format("open: the fingers stopped at %.1f mm of %.1f mm",
+                                                  width * 1e3, goal * 1e3));
     } else if (there || stopped) {
       const auto held = world.heldObject(robot_);
       return finish(StepStatus::Success,
                     held ? "holding '" + world.name(*held) + "'" : "closed on nothing");
     }
     if (elapsed_ > options_->gripper_timeout)
-      return finish(StepStatus::Failure, std::string(open_ ? "open" : "close") +
-                                             ": the gripper did not finish in time");
+      return finish(StepStatus::Failure,
+                    std::string(open_ ? "open" : "close") + ": the gripper did not finish in time");
     return StepStatus::Running;
   }
 

@@ -13,8 +13,7 @@ using sim::testing::SceneBuilder;
 constexpr double kDeg = M_PI / 180;
 
 // Drives one step to its end (or `limit` seconds) at the control period.
-StepStatus run(sim::World& world, ArmRunContext& context, PrimitiveStep& step,
-               double limit = 20) {
+StepStatus run(sim::World& world, ArmRunContext& context, PrimitiveStep& step, double limit = 20) {
   const double dt = context.options().control_period;
   StepStatus status = step.start(world, context);
   for (double t = 0; status == StepStatus::Running && t < limit; t += dt) {

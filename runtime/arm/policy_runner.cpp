@@ -127,13 +127,13 @@ StepStatus PolicyRunner::startStep(sim::World& world) {
   entry.call = render(as_call, world);
   report_.steps.push_back(entry);
 
-  const std::string name =
-      step.primitive < domain_.primitives.size() ? domain_.nameOf(domain_.primitives[step.primitive].name)
-                                                 : std::string("?");
+  const std::string name = step.primitive < domain_.primitives.size()
+                               ? domain_.nameOf(domain_.primitives[step.primitive].name)
+                               : std::string("?");
   const PrimitiveDefinition* definition = registry_.find(name);
   if (!definition || !definition->make_step)
     return failStep(world, definition ? "'" + name + "' computes a value; it is not a step"
-                                  : "the runtime has no primitive '" + name + "'");
+                                      : "the runtime has no primitive '" + name + "'");
   const EvaluationContext evaluation{world, domain_, scene_};
   std::vector<Value> args;
   std::string error;
@@ -185,8 +185,8 @@ std::optional<Value> PolicyRunner::evaluate(const model::PolicyExpr& expr,
       return Value::ofNumber(binding_.hyperparameters[expr.index]);
     case Kind::Keypoint: {
       if (expr.index >= binding_.objects.size()) break;
-      auto p = keypoint(context, binding_.objects[expr.index], domain_.nameOf(expr.keypoint),
-                        error);
+      auto p =
+          keypoint(context, binding_.objects[expr.index], domain_.nameOf(expr.keypoint), error);
       if (!p) return std::nullopt;
       return Value::ofPoint(*p);
     }
@@ -280,8 +280,7 @@ std::string describe(const PolicyReport& report) {
     out << buffer;
     if (step.outcome.has_target) {
       std::snprintf(buffer, sizeof buffer, ", %.2f mm / %.2f deg from the target",
-                    step.outcome.position_error * 1e3,
-                    step.outcome.orientation_error * 180 / M_PI);
+                    step.outcome.position_error * 1e3, step.outcome.orientation_error * 180 / M_PI);
       out << buffer;
     }
     if (!step.outcome.reason.empty()) out << " — " << step.outcome.reason;

@@ -2,7 +2,8 @@
 // in a world: the steps in order, each step's arguments evaluated when the step starts (so
 // `x.grasp` is where x is now, not where it was when the policy began), each step looked up in
 // the PrimitiveRegistry by its primitive's name. The template, the domain and the registry are
-// immutable and shared; the runner is the run's context (one per run, cheap to make).
+// immutable and shared (they must outlive the runner, which keeps references); the runner is the
+// run's context (one per run, cheap to make). Runners of different worlds can run in parallel.
 //
 // Driving it: start(world), then after every world.advance(dt) call tick(world, dt); or let the
 // runner advance the world itself with advance() / runToCompletion().
@@ -21,23 +22,23 @@
 namespace btgc::arm {
 
 struct PolicyBinding {
-  std::vector<sim::BodyIndex> objects;   // one per PolicyTemplate::params, in order
-  std::vector<double> hyperparameters;   // SI, one per PolicyTemplate::hyperparams; empty: defaults
+  std::vector<sim::BodyIndex> objects;  // one per PolicyTemplate::params, in order
+  std::vector<double> hyperparameters;  // SI, one per PolicyTemplate::hyperparams; empty: defaults
 };
 
 struct StepReport {
   std::size_t index = 0;  // into PolicyTemplate::steps
-  std::string call;       // the step as run: "reach(panda, above(a.grasp, approach=0.1 m), yaw=0 deg)"
+  std::string call;  // the step as run: "reach(panda, above(a.grasp, approach=0.1 m), yaw=0 deg)"
   double start_time = 0;  // world time at which it started
   StepOutcome outcome;    // status, reason, TCP-to-target errors of hand motions
 };
 
 struct PolicyReport {
   StepStatus status = StepStatus::Running;
-  std::string reason;                     // FAILURE: "step 2 reach(...): ..."
-  std::optional<std::size_t> failed_step; // index into steps
-  std::vector<StepReport> steps;          // the steps that started, in order
-  double start_time = 0, end_time = 0;    // world time
+  std::string reason;                      // FAILURE: "step 2 reach(...): ..."
+  std::optional<std::size_t> failed_step;  // index into steps
+  std::vector<StepReport> steps;           // the steps that started, in order
+  double start_time = 0, end_time = 0;     // world time
 };
 
 // "SUCCESS in 5.2 s" / "FAILURE at step 2 ...", then one line per step with its errors.

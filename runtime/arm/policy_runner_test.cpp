@@ -4,6 +4,7 @@
 
 #include "compiler/check/check.h"
 #include "runtime/arm/keypoints.h"
+#include "runtime/arm/motion_primitives.h"
 
 namespace btgc::arm {
 namespace {
@@ -15,6 +16,12 @@ import "std/manipulation.btg";
 // Deliberately out of reach: 1.5 m above the block.
 policy reach_far(r: arm, x: movable) {
   reach(r, above(x.top, 1.5m), 0deg);
+}
+
+// A primitive the standard registry does not know (as issue 5's will be, until registered).
+primitive nudge(r: arm, d: length);
+policy nudge_up(r: arm) {
+  nudge(r, 2cm);
 }
 
 scene table_top {
@@ -158,6 +165,28 @@ TEST_CASE("hyperparameter values are used, and bad bindings fail with a reason")
   CHECK(wrong_objects.report().reason == "policy 'top_grasp' takes 2 objects but 1 were bound");
   PolicyRunner wrong_values = f.runner("top_grasp", {f.panda, f.a}, {0.1});
   CHECK(wrong_values.runToCompletion(*f.world).status == StepStatus::Failure);
+}
+
+TEST_CASE("a new primitive runs once it is registered, and fails with a reason before") {
+  Fixture f;
+  f.world->setJointPositions(
+      f.panda,
+      (Eigen::VectorXd(7) << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4).finished());
+  PolicyRunner unknown = f.runner("nudge_up", {f.panda});
+  CHECK(unknown.runToCompletion(*f.world).status == StepStatus::Failure);
+  CHECK(unknown.report().reason ==
+        "step 1 nudge(panda, 0.02 m): the runtime has no primitive 'nudge'");
+
+  PrimitiveRegistry extended = standardPrimitives();
+  extended.add("nudge", {[](const std::vector<Value>& a, std::string* e) {
+                           return makeLift(a.at(0).body, a.at(1).number);
+                         },
+                         {}});
+  const double z = f.world->tcpPose(f.panda).translation().z();
+  PolicyRunner known(*f.domain, *f.scene, f.policy("nudge_up"), PolicyBinding{{f.panda}, {}},
+                     extended);
+  CHECK(known.runToCompletion(*f.world).status == StepStatus::Success);
+  CHECK(f.world->tcpPose(f.panda).translation().z() - z == doctest::Approx(0.02).epsilon(0.1));
 }
 
 TEST_CASE("halting stops the arm where it is") {

@@ -85,7 +85,8 @@ bool expect(const char* primitive, const std::vector<Value>& args,
   }
   if (ok) return true;
   std::string want;
-  for (Value::Kind kind : expected) want += std::string(want.empty() ? "" : ", ") + valueKindName(kind);
+  for (Value::Kind kind : expected)
+    want += std::string(want.empty() ? "" : ", ") + valueKindName(kind);
   std::string got;
   for (const Value& v : args) got += std::string(got.empty() ? "" : ", ") + valueKindName(v.kind);
   *error = std::string(primitive) + " takes (" + want + ") but got (" + got + ")";
@@ -93,55 +94,51 @@ bool expect(const char* primitive, const std::vector<Value>& args,
 }
 
 using K = Value::Kind;
+using Args = std::vector<Value>;
+using StepPointer = std::unique_ptr<PrimitiveStep>;
+
+PrimitiveDefinition step(StepFactory factory) { return {std::move(factory), {}}; }
+PrimitiveDefinition value(ValueHelper helper) { return {{}, std::move(helper)}; }
 
 }  // namespace
 
 void registerStandardPrimitives(PrimitiveRegistry& registry) {
-  registry.add("open", {[](const std::vector<Value>& a, std::string* e) {
-                          return expect("open", a, {K::Body}, e) ? makeOpen(a[0].body) : nullptr;
-                        },
-                        {}});
-  registry.add("close", {[](const std::vector<Value>& a, std::string* e) {
-                           return expect("close", a, {K::Body}, e) ? makeClose(a[0].body)
-                                                                   : nullptr;
-                         },
-                         {}});
-  registry.add("reach", {[](const std::vector<Value>& a, std::string* e) {
-                           return expect("reach", a, {K::Body, K::Point, K::Number}, e)
-                                      ? makeReach(a[0].body, a[1].point, a[2].number)
-                                      : nullptr;
-                         },
-                         {}});
-  registry.add("lift", {[](const std::vector<Value>& a, std::string* e) {
-                          return expect("lift", a, {K::Body, K::Number}, e)
-                                     ? makeLift(a[0].body, a[1].number)
-                                     : nullptr;
-                        },
-                        {}});
-  registry.add("retreat", {[](const std::vector<Value>& a, std::string* e) {
-                             return expect("retreat", a, {K::Body, K::Number}, e)
-                                        ? makeRetreat(a[0].body, a[1].number)
-                                        : nullptr;
-                           },
-                           {}});
-  registry.add("wait", {[](const std::vector<Value>& a, std::string* e) {
-                          return expect("wait", a, {K::Number}, e) ? makeWait(a[0].number)
-                                                                   : nullptr;
-                        },
-                        {}});
-  registry.add("above", {{}, [](const std::vector<Value>& a, const EvaluationContext&,
-                                std::string* e) -> std::optional<Value> {
-                           if (!expect("above", a, {K::Point, K::Number}, e)) return std::nullopt;
-                           return Value::ofPoint(above(a[0].point, a[1].number));
-                         }});
-  registry.add("place_point", {{}, [](const std::vector<Value>& a, const EvaluationContext& c,
-                                      std::string* e) -> std::optional<Value> {
-                                 if (!expect("place_point", a, {K::Body, K::Body}, e))
-                                   return std::nullopt;
-                                 auto p = placePoint(c, a[0].body, a[1].body, e);
-                                 if (!p) return std::nullopt;
-                                 return Value::ofPoint(*p);
-                               }});
+  registry.add("open", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("open", a, {K::Body}, e)) return nullptr;
+                 return makeOpen(a[0].body);
+               }));
+  registry.add("close", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("close", a, {K::Body}, e)) return nullptr;
+                 return makeClose(a[0].body);
+               }));
+  registry.add("reach", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("reach", a, {K::Body, K::Point, K::Number}, e)) return nullptr;
+                 return makeReach(a[0].body, a[1].point, a[2].number);
+               }));
+  registry.add("lift", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("lift", a, {K::Body, K::Number}, e)) return nullptr;
+                 return makeLift(a[0].body, a[1].number);
+               }));
+  registry.add("retreat", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("retreat", a, {K::Body, K::Number}, e)) return nullptr;
+                 return makeRetreat(a[0].body, a[1].number);
+               }));
+  registry.add("wait", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("wait", a, {K::Number}, e)) return nullptr;
+                 return makeWait(a[0].number);
+               }));
+  registry.add("above", value([](const Args& a, const EvaluationContext&,
+                                 std::string* e) -> std::optional<Value> {
+                 if (!expect("above", a, {K::Point, K::Number}, e)) return std::nullopt;
+                 return Value::ofPoint(above(a[0].point, a[1].number));
+               }));
+  registry.add("place_point", value([](const Args& a, const EvaluationContext& c,
+                                       std::string* e) -> std::optional<Value> {
+                 if (!expect("place_point", a, {K::Body, K::Body}, e)) return std::nullopt;
+                 const auto p = placePoint(c, a[0].body, a[1].body, e);
+                 if (!p) return std::nullopt;
+                 return Value::ofPoint(*p);
+               }));
 }
 
 const PrimitiveRegistry& standardPrimitives() {

@@ -13,14 +13,13 @@
 // tilt, move_base) are added there the same way.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "runtime/sim/world.h"
 
@@ -50,12 +49,12 @@ const char* valueKindName(Value::Kind kind);  // "number", "point", "object", "t
 // How a finished step went. Hand motions fill the target and the final errors.
 struct StepOutcome {
   StepStatus status = StepStatus::Running;
-  std::string reason;                  // FAILURE: why, in a sentence; SUCCESS: optional detail
+  std::string reason;  // FAILURE: why, in a sentence; SUCCESS: optional detail
   bool has_target = false;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // TCP target position, world frame
-  double position_error = 0;           // m, measured TCP to target when the step ended
-  double orientation_error = 0;        // rad
-  double duration = 0;                 // s of world time the step took
+  double position_error = 0;     // m, measured TCP to target when the step ended
+  double orientation_error = 0;  // rad
+  double duration = 0;           // s of world time the step took
 };
 
 class PrimitiveStep {

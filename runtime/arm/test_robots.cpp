@@ -1,15 +1,13 @@
 #include "runtime/arm/test_robots.h"
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <cmath>
 #include <stdexcept>
 
-#include <urdf_parser/urdf_parser.h>
-
 namespace btgc::arm::testing {
 
-std::string pandaUrdfPath() {
-  return std::string(BTGC_SOURCE_ROOT) + "/stdlib/robots/panda.urdf";
-}
+std::string pandaUrdfPath() { return std::string(BTGC_SOURCE_ROOT) + "/stdlib/robots/panda.urdf"; }
 
 KinematicChain pandaChain() {
   std::string error;
@@ -22,10 +20,14 @@ KinematicChain pandaChain() {
 
 Eigen::Isometry3d pandaMdhTcp(const JointVector& q) {
   // Rows: a_{i-1}, d_i, alpha_{i-1}; ^{i-1}T_i = RotX(alpha) TransX(a) RotZ(theta) TransZ(d).
-  const double table[8][3] = {{0, 0.333, 0},          {0, 0, -M_PI / 2},
-                              {0, 0.316, M_PI / 2},   {0.0825, 0, M_PI / 2},
-                              {-0.0825, 0.384, -M_PI / 2}, {0, 0, M_PI / 2},
-                              {0.088, 0, M_PI / 2},   {0, 0.107, 0}};
+  const double table[8][3] = {{0, 0.333, 0},
+                              {0, 0, -M_PI / 2},
+                              {0, 0.316, M_PI / 2},
+                              {0.0825, 0, M_PI / 2},
+                              {-0.0825, 0.384, -M_PI / 2},
+                              {0, 0, M_PI / 2},
+                              {0.088, 0, M_PI / 2},
+                              {0, 0.107, 0}};
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 8; ++i) {
     const double a = table[i][0], d = table[i][1], alpha = table[i][2];
@@ -33,7 +35,7 @@ Eigen::Isometry3d pandaMdhTcp(const JointVector& q) {
     const double ca = std::cos(alpha), sa = std::sin(alpha);
     const double ct = std::cos(theta), st = std::sin(theta);
     Eigen::Matrix4d link;
-    link << ct, -st, 0, a,           //
+    link << ct, -st, 0, a,               //
         st * ca, ct * ca, -sa, -d * sa,  //
         st * sa, ct * sa, ca, d * ca,    //
         0, 0, 0, 1;

@@ -29,7 +29,8 @@ void JointPath::piece(double s, double* u, int* k, JointVector* m0, JointVector*
   *u = x - *k;
   const int i = *k;
   // Catmull-Rom tangents; one-sided at the ends. Two knots: both tangents = the chord (a line).
-  *m0 = i == 0 ? JointVector(knots_[1] - knots_[0]) : JointVector(0.5 * (knots_[i + 1] - knots_[i - 1]));
+  *m0 = i == 0 ? JointVector(knots_[1] - knots_[0])
+               : JointVector(0.5 * (knots_[i + 1] - knots_[i - 1]));
   *m1 = i + 1 == pieces ? JointVector(knots_[i + 1] - knots_[i])
                         : JointVector(0.5 * (knots_[i + 2] - knots_[i]));
 }

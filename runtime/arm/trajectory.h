@@ -24,8 +24,8 @@ class JointPath {
  public:
   explicit JointPath(std::vector<JointVector> knots);  // at least one knot
   JointVector position(double s) const;
-  JointVector derivative(double s) const;          // dq/ds
-  JointVector secondDerivative(double s) const;    // d²q/ds² (jumps at knots)
+  JointVector derivative(double s) const;        // dq/ds
+  JointVector secondDerivative(double s) const;  // d²q/ds² (jumps at knots)
   const std::vector<JointVector>& knots() const { return knots_; }
   const JointVector& start() const { return knots_.front(); }
   const JointVector& end() const { return knots_.back(); }

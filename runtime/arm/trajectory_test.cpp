@@ -62,8 +62,8 @@ TEST_CASE("a spline segment through many knots has continuous velocity across kn
   std::vector<JointVector> knots;
   for (int k = 0; k <= 10; ++k) {
     const double s = k / 10.0;
-    knots.push_back(joints({0.5 * s, -0.8 + 0.3 * std::sin(3 * s), 0.1 * s, -2.4 + 0.5 * s * s,
-                            0, 1.6, 0.8 - s}));
+    knots.push_back(joints(
+        {0.5 * s, -0.8 + 0.3 * std::sin(3 * s), 0.1 * s, -2.4 + 0.5 * s * s, 0, 1.6, 0.8 - s}));
   }
   JointTrajectory t;
   TrajectoryLimits limits;
@@ -75,7 +75,7 @@ TEST_CASE("a spline segment through many knots has continuous velocity across kn
   for (int k = 0; k <= 10; ++k) CHECK((path.position(k / 10.0) - knots[k]).norm() < 1e-12);
   const Scan s = scan(chain, t);
   CHECK(s.velocity_ratio <= limits.velocity_fraction + 1e-3);
-  CHECK(s.velocity_jump < 1e-3);   // no jump at knots nor at the segment boundary
+  CHECK(s.velocity_jump < 1e-3);  // no jump at knots nor at the segment boundary
   CHECK(s.derivative_mismatch < 1e-3);
   CHECK(t.sample(t.segmentDuration(0)).qdot.norm() < 1e-9);  // rest between segments
 }
