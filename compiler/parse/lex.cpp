@@ -117,7 +117,7 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
     std::unique_ptr<antlr4::Token> t = lexer.nextToken();
     const std::size_t type = t->getType();
     if (type == antlr4::Token::EOF) break;
-    Token token{type, static_cast<std::uint32_t>(t->getStartIndex()),
+    Token token{static_cast<std::uint32_t>(type), static_cast<std::uint32_t>(t->getStartIndex()),
                 static_cast<std::uint32_t>(t->getStopIndex() + 1)};
     const Span span{file, token.begin, token.end};
     switch (type) {
@@ -144,7 +144,7 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
           std::size_t length = utf8SequenceLength(text, token.begin);
           if (length == 0) length = 1;  // cannot happen (invalid bytes became spaces); be safe
           continuation_end = token.begin + static_cast<std::uint32_t>(length);
-          stray.push_back(Token{type, token.begin, continuation_end});
+          stray.push_back(Token{token.type, token.begin, continuation_end});
         }
         break;
       default:

@@ -14,8 +14,8 @@
 
 namespace btgc::parse {
 
-struct Token {
-  std::size_t type = 0;     // a grammar::BtgLexer token type
+struct Token {  // 16 bytes: a 10 MB file can hold ten million of them
+  std::uint32_t type = 0;   // a grammar::BtgLexer token type
   std::uint32_t begin = 0;  // byte offsets, [begin, end)
   std::uint32_t end = 0;
   bool unterminated = false;  // a STRING without its closing quote (already reported)
