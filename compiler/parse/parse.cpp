@@ -196,6 +196,7 @@ class DeclarationParser {
     } catch (const antlr4::ParseCancellationException&) {
       tree = nullptr;
     }
+    parser_.setErrorHandler(bail_);  // the strategy refers to this call's `error`
     if (tree != nullptr && !error) return tree;
     if (!error) {  // not expected: the strategy records every error it bails on
       const Token& first = tokens_[range.begin];
@@ -233,7 +234,7 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
   ast::File out;
   out.file = file;
   if (text.size() > kMaxFileBytes) {
-    diagnostics.report(DiagnosticKind::FileTooLarge, Span{file, 0, 0},
+    diagnostics.report(DiagnosticKind::FileTooLarge, Span{file, 0, 1},
                        {source.path(), std::to_string(text.size()), std::to_string(kMaxFileBytes)});
     return out;
   }

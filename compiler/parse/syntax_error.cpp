@@ -281,6 +281,13 @@ std::optional<Span> openBracket(const ChunkView& c, std::size_t upto, std::size_
   return Span{c.file, t.begin, t.end};
 }
 
+// The last character of text[begin, end), whole even when it takes several bytes.
+Span lastCharacter(const std::string& text, FileId file, std::uint32_t begin, std::uint32_t end) {
+  std::uint32_t first = end - 1;
+  while (first > begin && (static_cast<unsigned char>(text[first]) & 0xC0) == 0x80) --first;
+  return Span{file, first, end};
+}
+
 class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
   FirstErrorStrategy(const ChunkView& chunk, std::optional<SyntaxErrorReport>& out)
@@ -355,7 +362,7 @@ class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
     const bool at_previous = previous != nullptr && (next_line || found_is_end) && onlyClosers(expected);
     report.message = "expected " + what + where;
     if (at_previous) {
-      report.span = Span{c.file, previous->end - 1, previous->end};
+      report.span = lastCharacter(c.text, c.file, previous->begin, previous->end);
     } else {
       report.message += ", found " + describeFound(c, found);
       report.span = found < c.tokens.size()
@@ -373,7 +380,7 @@ class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
     out_ = std::move(report);
   }
 
-  const ChunkView& chunk_;
+  const ChunkView chunk_;
   std::optional<SyntaxErrorReport>& out_;
 };
 
@@ -390,10 +397,7 @@ Span endOfFileSpan(const std::string& text, FileId file) {
                      text[end - 1] == '\r' || text[end - 1] == '\f'))
     --end;
   if (end == 0) return Span{file, 0, 0};
-  // Do not split a multi-byte character: back up to its first byte.
-  std::size_t begin = end - 1;
-  while (begin > 0 && (static_cast<unsigned char>(text[begin]) & 0xC0) == 0x80) --begin;
-  return Span{file, static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)};
+  return lastCharacter(text, file, 0, static_cast<std::uint32_t>(end));
 }
 
 }  // namespace btgc::parse
