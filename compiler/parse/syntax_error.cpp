@@ -373,6 +373,12 @@ class FirstErrorStrategy : public antlr4::DefaultErrorStrategy {
     for (std::size_t closer : {BtgParser::RBRACE, BtgParser::RPAREN, BtgParser::RBRACK})
       if (found_is_end && expected.count(closer) && !report.opened_at)
         report.opened_at = openBracket(c, found, closer);
+    const std::size_t found_type = found < c.end ? c.tokens[found].type : kEof;
+    if (expected.count(BtgParser::ID) && found_type >= BtgParser::DOMAIN &&
+        found_type <= BtgParser::GOAL && !isName(found_type))
+      report.hint = "'" + clip(tokenText(c, c.tokens[found])) + "' is a keyword and cannot be a name";
+    if (found_type == BtgParser::RBRACE && expected.count(kEof))
+      report.hint = "this '}' closes nothing; is there one too many?";
     if (ctx && ctx->getRuleIndex() == BtgParser::RuleParam && expected.count(BtgParser::COLON))
       report.hint = "parameters are written name: type, e.g. x: block";
     if (ctx && ctx->getRuleIndex() == BtgParser::RuleLiteral && expected.count(BtgParser::LPAREN))

@@ -47,6 +47,16 @@ TEST_CASE("hints say how to fix common mistakes") {
   CHECK(p.diagnostics.diagnostics()[0].hint == "parameters are written name: type, e.g. x: block");
 }
 
+TEST_CASE("keywords used as names and stray braces get a hint") {
+  Parsed keyword = Parsed::text("policy p() {\n  param in: length;\n}\n");
+  REQUIRE(keyword.diagnostics.diagnostics().size() == 1);
+  CHECK(keyword.diagnostics.diagnostics()[0].message == "expected a name after 'param' in policy 'p', found 'in'");
+  CHECK(keyword.diagnostics.diagnostics()[0].hint == "'in' is a keyword and cannot be a name");
+  Parsed brace = Parsed::text("type a;\n}\n");
+  REQUIRE(brace.diagnostics.diagnostics().size() == 1);
+  CHECK(brace.diagnostics.diagnostics()[0].hint == "this '}' closes nothing; is there one too many?");
+}
+
 TEST_CASE("an unclosed brace points at what is missing and notes where it opened") {
   Parsed p = Parsed::text("action A(r: arm) {\n  pre: X(r);\n\nscene s { }\n");
   REQUIRE(p.diagnostics.diagnostics().size() == 1);
