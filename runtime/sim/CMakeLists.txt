@@ -13,10 +13,14 @@ target_link_libraries(btgc_sim
   PUBLIC btgc_diagnostics btgc_model Eigen3::Eigen
   PRIVATE SimTKcommon SimTKmath SimTKsimbody urdfdom::urdfdom_model console_bridge::console_bridge)
 
+# Scenes built in code and a planar Panda posture solver, shared by the tests and bench/sim.
+add_library(btgc_sim_testing STATIC test_scenes.cpp)
+target_link_libraries(btgc_sim_testing PUBLIC btgc_sim)
+target_compile_definitions(btgc_sim_testing PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+
 add_executable(btgc_sim_test
   test_main.cpp xml_scan_test.cpp robot_model_test.cpp contact_force_test.cpp
-  arm_controller_test.cpp grasp_test.cpp world_test.cpp test_scenes.cpp)
-target_link_libraries(btgc_sim_test PRIVATE btgc_sim SimTKcommon SimTKmath SimTKsimbody
-                                            urdfdom::urdfdom_model doctest::doctest)
-target_compile_definitions(btgc_sim_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+  arm_controller_test.cpp grasp_test.cpp world_test.cpp)
+target_link_libraries(btgc_sim_test PRIVATE btgc_sim btgc_sim_testing SimTKcommon SimTKmath
+                                            SimTKsimbody urdfdom::urdfdom_model doctest::doctest)
 doctest_discover_tests(btgc_sim_test TEST_PREFIX "sim: ")

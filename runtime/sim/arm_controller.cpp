@@ -20,7 +20,7 @@ void refreshControlGains(const World::Impl& world, const SimTK::State& state, Ro
   robot.control.kp.resize(n);
   robot.control.kd.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int u = world.matter.getMobilizedBody(robot.arm_mobods[i]).getFirstUIndex(state);
+    int u = robot.arm_u[i];
     double inertia = std::max(M(u, u), 1e-4);
     robot.control.kp[i] = robot.limits[i].max_effort / kSaturationError;
     robot.control.kd[i] = 2 * std::sqrt(robot.control.kp[i] * inertia);
@@ -32,8 +32,13 @@ void ArmControlForce::calcForce(const SimTK::State& state,
                                 SimTK::Vector_<SimTK::Vec3>&,
                                 SimTK::Vector& mobility_forces) const {
   const SimTK::SimbodyMatterSubsystem& matter = world_.matter;
-  SimTK::Vector_<SimTK::SpatialVec> applied = world_.gravity->getBodyForces(state);
-  SimTK::Vector known_udot(state.getNU(), 0.0);
+  SimTK::Vector_<SimTK::SpatialVec>& applied = applied_;
+  applied = world_.gravity->getBodyForces(state);
+  SimTK::Vector& known_udot = known_udot_;
+  known_udot.resize(state.getNU());
+  known_udot = 0.0;
+  no_mobility_forces_.resize(state.getNU());
+  no_mobility_forces_ = 0.0;
 
   for (const RobotInstance& robot : world_.robots) {
     if (robot.control.held && robot.tcp_mobod.isValid()) {
@@ -47,20 +52,19 @@ void ArmControlForce::calcForce(const SimTK::State& state,
     }
     if (robot.control.setpoint.qddot.size() == static_cast<long>(robot.arm_mobods.size()))
       for (std::size_t i = 0; i < robot.arm_mobods.size(); ++i)
-        known_udot[matter.getMobilizedBody(robot.arm_mobods[i]).getFirstUIndex(state)] =
-            robot.control.setpoint.qddot[i];
+        known_udot[robot.arm_u[i]] = robot.control.setpoint.qddot[i];
   }
-  SimTK::Vector residual;
-  matter.calcResidualForceIgnoringConstraints(state, SimTK::Vector(state.getNU(), 0.0), applied,
-                                              known_udot, residual);
+  SimTK::Vector& residual = residual_;
+  matter.calcResidualForceIgnoringConstraints(state, no_mobility_forces_, applied, known_udot,
+                                              residual);
 
   for (const RobotInstance& robot : world_.robots) {
     std::size_t n = robot.arm_mobods.size();
     robot.last_torques.resize(static_cast<long>(n));
     for (std::size_t i = 0; i < n; ++i) {
       const SimTK::MobilizedBody& body = matter.getMobilizedBody(robot.arm_mobods[i]);
-      int u = body.getFirstUIndex(state);
-      double q = body.getOneQ(state, 0), qdot = body.getOneU(state, 0);
+      int u = robot.arm_u[i];
+      double q = body.getOneQ(state, 0), qdot = state.getU()[u];
       double tau = residual[u] + robot.control.kp[i] * (robot.control.setpoint.q[i] - q) +
                    robot.control.kd[i] * (robot.control.setpoint.qdot[i] - qdot);
       tau = clamp(tau, robot.limits[i].max_effort);
@@ -71,10 +75,10 @@ void ArmControlForce::calcForce(const SimTK::State& state,
     for (std::size_t i = 0; i < robot.finger_mobods.size(); ++i) {
       const SimTK::MobilizedBody& body = matter.getMobilizedBody(robot.finger_mobods[i]);
       const JointLimit& limit = robot.finger_limits[i];
-      int u = body.getFirstUIndex(state);
+      int u = robot.finger_u[i];
       double target = std::clamp(width / 2, limit.lower, limit.upper);
       double speed = clamp(kFingerPositionGain * (target - body.getOneQ(state, 0)), limit.max_velocity);
-      double force = residual[u] + kFingerVelocityGain * (speed - body.getOneU(state, 0));
+      double force = residual[u] + kFingerVelocityGain * (speed - state.getU()[u]);
       mobility_forces[u] += clamp(force, limit.max_effort);
     }
   }

@@ -27,6 +27,9 @@ class ArmControlForce : public SimTK::Force::Custom::Implementation {
 
  private:
   const World::Impl& world_;
+  // Scratch space reused by every evaluation (forces are evaluated thousands of times a second).
+  mutable SimTK::Vector_<SimTK::SpatialVec> applied_;
+  mutable SimTK::Vector known_udot_, no_mobility_forces_, residual_;
 };
 
 // Kp from the effort limits and Kd from the mass matrix at the robot's current configuration.

@@ -74,6 +74,13 @@ ContactSolid boxSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod, const Sim
   s.X_BS = X_BS;
   s.half_extents = half;
   s.probes = boxSurfacePoints(half);
+  std::size_t largest_face = 0;
+  for (int a = 0; a < 3; ++a) {
+    std::size_t on_face = 0;
+    for (const SimTK::Vec3& p : s.probes) on_face += p[a] > 0 && p[a] >= half[a] - 2 * kProbeInset;
+    largest_face = std::max(largest_face, on_face);
+  }
+  s.point_weight = 4.0 / static_cast<double>(largest_face);
   s.bounding_radius = half.norm();
   s.is_static = is_static;
   return s;
@@ -108,6 +115,7 @@ ContactSolid cylinderSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
     s.probes.emplace_back(r * std::cos(a), r * std::sin(a), -hz);
     s.probes.emplace_back(r * std::cos(a), r * std::sin(a), hz);
   }
+  s.point_weight = 0.5;  // 8 points per rim
   return s;
 }
 
@@ -124,11 +132,16 @@ ContactSolid floorSolid(double height) {
 
 std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& solids,
                                             const SimTK::SimbodyMatterSubsystem& matter,
-                                            const SimTK::State& state, double tolerance) {
+                                            const SimTK::State& state, double tolerance,
+                                            std::vector<SimTK::Transform>* poses) {
   std::vector<ContactPoint> points;
-  std::vector<SimTK::Transform> X_GS(solids.size());
+  std::vector<SimTK::Transform> local;
+  std::vector<SimTK::Transform>& X_GS = poses ? *poses : local;
+  X_GS.resize(solids.size());
   for (std::size_t i = 0; i < solids.size(); ++i)
-    X_GS[i] = matter.getMobilizedBody(solids[i].mobod).getBodyTransform(state) * solids[i].X_BS;
+    X_GS[i] = solids[i].mobod == SimTK::GroundIndex
+                  ? solids[i].X_BS
+                  : matter.getMobilizedBody(solids[i].mobod).getBodyTransform(state) * solids[i].X_BS;
 
   for (std::uint32_t i = 0; i < solids.size(); ++i) {
     const ContactSolid& probe = solids[i];
@@ -136,12 +149,25 @@ std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& sol
     for (std::uint32_t j = 0; j < solids.size(); ++j) {
       const ContactSolid& target = solids[j];
       if (i == j || (probe.is_static && target.is_static) || probe.mobod == target.mobod) continue;
+      // Each pair is probed one way only, the smaller solid into the larger (ties: by index):
+      // probing both ways would double the stiffness of a face-on-face contact (and halve the
+      // stable step).
+      if (target.volume != ContactSolid::Volume::HalfSpace &&
+          (probe.bounding_radius > target.bounding_radius ||
+           (probe.bounding_radius == target.bounding_radius && i > j)))
+        continue;
       if (target.volume != ContactSolid::Volume::HalfSpace) {
         double reach = probe.bounding_radius + target.bounding_radius + kProbeInset + tolerance;
         if ((X_GS[i].p() - X_GS[j].p()).normSqr() > reach * reach) continue;
       }
       SimTK::Transform X_TP = ~X_GS[j] * X_GS[i];
+      // Only probes near the target can touch it: compare in the probe solid's frame first,
+      // which spares the transform of most of a big fixture's probes.
+      bool bounded = target.volume != ContactSolid::Volume::HalfSpace;
+      SimTK::Vec3 target_centre = bounded ? ~X_TP * SimTK::Vec3(0) : SimTK::Vec3(0);
+      double near = target.bounding_radius + kProbeInset + tolerance;
       for (std::uint32_t k = 0; k < probe.probes.size(); ++k) {
+        if (bounded && (probe.probes[k] - target_centre).normSqr() > near * near) continue;
         SimTK::Vec3 normal;
         double depth = 0;
         if (!probeTarget(target, X_TP * probe.probes[k], tolerance, normal, depth)) continue;
@@ -184,40 +210,62 @@ void ContactForce::calcForce(const SimTK::State& state,
   next.clear();
 
   const ContactParameters& p = parameters_;
-  for (const ContactPoint& c : findContactPoints(solids_, matter_, state, 0)) {
+  std::vector<SimTK::Transform>& X_GS = poses_;
+  std::vector<ContactPoint> points = findContactPoints(solids_, matter_, state, 0, &X_GS);
+  // Velocities of the solids' bodies (ground frame, about each body origin), fetched once.
+  std::vector<SimTK::SpatialVec>& V_GB = velocities_;
+  std::vector<SimTK::Vec3>& origin = origins_;
+  std::vector<char>& fetched = fetched_;
+  V_GB.assign(solids_.size(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  origin.assign(solids_.size(), SimTK::Vec3(0));
+  fetched.assign(solids_.size(), 0);
+  auto bodyMotion = [&](std::uint32_t i) {
+    if (!fetched[i] && solids_[i].mobod != SimTK::GroundIndex) {
+      const SimTK::MobilizedBody& body = matter_.getMobilizedBody(solids_[i].mobod);
+      V_GB[i] = body.getBodyVelocity(state);
+      origin[i] = body.getBodyOriginLocation(state);
+    }
+    fetched[i] = 1;
+  };
+  auto stationVelocity = [&](std::uint32_t i, const SimTK::Vec3& point) {
+    return V_GB[i][1] + V_GB[i][0] % (point - origin[i]);
+  };
+  auto apply = [&](std::uint32_t i, const SimTK::Vec3& point, const SimTK::Vec3& force) {
+    if (solids_[i].mobod == SimTK::GroundIndex) return;
+    body_forces[solids_[i].mobod] += SimTK::SpatialVec((point - origin[i]) % force, force);
+  };
+
+  for (const ContactPoint& c : points) {
     if (c.depth <= 0) continue;
     const ContactSolid& probe = solids_[c.probe_solid];
-    const ContactSolid& target = solids_[c.target_solid];
-    const SimTK::MobilizedBody& body_p = matter_.getMobilizedBody(probe.mobod);
-    const SimTK::MobilizedBody& body_t = matter_.getMobilizedBody(target.mobod);
-    const SimTK::Transform& X_GP = body_p.getBodyTransform(state);
-    const SimTK::Transform& X_GT = body_t.getBodyTransform(state);
-    SimTK::Vec3 station_p = ~X_GP * c.point, station_t = ~X_GT * c.point;
-    SimTK::Vec3 v_rel = body_p.findStationVelocityInGround(state, station_p) -
-                        body_t.findStationVelocityInGround(state, station_t);
+    bodyMotion(c.probe_solid);
+    bodyMotion(c.target_solid);
+    SimTK::Vec3 v_rel = stationVelocity(c.probe_solid, c.point) - stationVelocity(c.target_solid, c.point);
     const SimTK::Vec3 n = c.normal;
     double vn = ~v_rel * n;  // > 0: separating
-    double fn = p.stiffness * c.depth * (1 - p.dissipation * vn);
+    const double k = p.stiffness * probe.point_weight;
+    double fn = k * c.depth * (1 - p.dissipation * vn);
     if (fn <= 0) continue;
 
-    // Stiction anchor: where this point first touched, fixed in the target body.
+    // Stiction anchor: where this point first touched, fixed in the target solid.
+    const SimTK::Transform& X_GT = X_GS[c.target_solid];
     std::uint64_t key = anchorKey(c);
     auto found = anchors.find(key);
     SimTK::Vec3 anchor = found != anchors.end() ? X_GT * found->second : c.point;
     SimTK::Vec3 d = c.point - anchor;
     d -= (~d * n) * n;
     SimTK::Vec3 vt = v_rel - vn * n;
-    SimTK::Vec3 ft = -p.stiffness * d - p.tangential_damping * vt;
+    SimTK::Vec3 ft = -k * d - p.tangential_damping * probe.point_weight * vt;
     double cap = p.friction * fn, magnitude = ft.norm();
     if (magnitude > cap) {
       ft *= cap / magnitude;
-      anchor = c.point + ft / p.stiffness;  // the anchor slides along with the point
+      anchor = c.point + ft / k;  // the anchor slides along with the point
     }
-    next[key] = ~X_GT * anchor;
+    next.emplace_hint(next.end(), key, ~X_GT * anchor);
 
     SimTK::Vec3 f = fn * n + ft;
-    body_p.applyForceToBodyPoint(state, station_p, f, body_forces);
-    body_t.applyForceToBodyPoint(state, station_t, -f, body_forces);
+    apply(c.probe_solid, c.point, f);
+    apply(c.target_solid, c.point, -f);
   }
   state.markDiscreteVarUpdateValueRealized(subsystem, anchors_index_);
 }

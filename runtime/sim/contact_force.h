@@ -31,16 +31,19 @@ ContactSolid cylinderSolid(BodyIndex body, SimTK::MobilizedBodyIndex mobod,
 ContactSolid floorSolid(double height);
 
 // Probe points within `tolerance` of touching (depth > -tolerance), for the force (tolerance 0)
-// and for the senses.
+// and for the senses. X_GS receives each solid's pose in ground.
 std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& solids,
                                             const SimTK::SimbodyMatterSubsystem& matter,
-                                            const SimTK::State& state, double tolerance);
+                                            const SimTK::State& state, double tolerance,
+                                            std::vector<SimTK::Transform>* X_GS = nullptr);
 
 struct ContactParameters {
   double stiffness = 2e4;            // N/m per point
   double dissipation = 30;           // s/m
   double friction = 0.6;
-  double tangential_damping = 20;    // N·s/m per point
+  // N·s/m per corner-equivalent point. 20 (as first tried) made the tangential modes the
+  // stiffest of the system: the stable step fell to ~0.4 ms; 5 keeps stacks as still.
+  double tangential_damping = 5;
 };
 
 class ContactForce : public SimTK::Force::Custom::Implementation {
@@ -66,6 +69,11 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   const SimTK::GeneralForceSubsystem& forces_;
   ContactParameters parameters_;
   mutable SimTK::DiscreteVariableIndex anchors_index_;
+  // Scratch space reused by every evaluation.
+  mutable std::vector<SimTK::Transform> poses_;
+  mutable std::vector<SimTK::SpatialVec> velocities_;
+  mutable std::vector<SimTK::Vec3> origins_;
+  mutable std::vector<char> fetched_;
 };
 
 }  // namespace btgc::sim

@@ -118,11 +118,15 @@ void World::Impl::updateGrasps() {
       }
       continue;
     }
-    if (control.gripper_command >= control.widest_since_close) continue;  // not closing
     const SimTK::State& s = state();
     double width = 0;
     for (SimTK::MobilizedBodyIndex finger : robot.finger_mobods)
       width += matter.getMobilizedBody(finger).getOneQ(s, 0);
+    // An object is grasped when the closing fingers reach its faces: their opening was at least
+    // its width at the previous check and is at most its width now.
+    const double before = control.width_at_last_check;
+    control.width_at_last_check = width;
+    if (width >= before) continue;  // not closing
     const SimTK::Transform& X_GT = matter.getMobilizedBody(robot.tcp_mobod).getBodyTransform(s);
     for (const auto& [index, o] : objects) {
       bool taken = false;
@@ -130,11 +134,10 @@ void World::Impl::updateGrasps() {
       if (taken) continue;
       SimTK::Vec3 c = ~X_GT * matter.getMobilizedBody(o.mobod).getBodyOriginLocation(s);
       if (std::abs(c[0]) > kGapHalfDepth || c[2] < kGapZMin || c[2] > kGapZMax ||
-          std::abs(c[1]) > control.widest_since_close / 2)
+          std::abs(c[1]) > before / 2)
         continue;
       double object_width = widthBetweenFingers(s, r, index);
-      if (object_width > control.widest_since_close + kTouchTolerance ||
-          width > object_width + kTouchTolerance)
+      if (object_width > before + kTouchTolerance || width > object_width + kTouchTolerance)
         continue;
       SimTK::State copy = s;
       if (weldInState(copy, r, index, std::nullopt)) {

@@ -1,8 +1,8 @@
 #include "runtime/sim/test_scenes.h"
 
-#include <doctest/doctest.h>
-
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace btgc::sim::testing {
 
@@ -40,8 +40,11 @@ std::unique_ptr<World> buildWorld(const SceneBuilder& builder, const WorldOption
   DiagnosticSink diags;
   RobotModels robots = loadSceneRobots(builder.scene, fs, sources, diags);
   std::unique_ptr<World> world = World::build(builder.domain, builder.scene, robots, diags, options);
-  for (const Diagnostic& d : diags.diagnostics()) FAIL_CHECK(d.message);
-  REQUIRE(world);
+  if (!world || !diags.diagnostics().empty()) {
+    std::string messages;
+    for (const Diagnostic& d : diags.diagnostics()) messages += d.message + "\n";
+    throw std::runtime_error("the test scene does not build:\n" + messages);
+  }
   return world;
 }
 
@@ -87,10 +90,30 @@ Eigen::VectorXd handDownAt(double x, double z) {
     J.col(1) = (tcp(v[0], v[1] + h) - tcp(v[0], v[1])) / h;
     v += J.colPivHouseholderQr().solve(error);
   }
-  q[1] = v[0];
-  q[3] = v[1];
-  q[5] = v[0] - v[1];
+  q[1] = std::remainder(v[0], 2 * M_PI);  // Newton may land a turn away
+  q[3] = std::remainder(v[1], 2 * M_PI);
+  q[5] = q[1] - q[3];
   return q;
+}
+
+Eigen::VectorXd handDownAbove(double x, double y, double z) {
+  Eigen::VectorXd q = handDownAt(std::hypot(x, y), z);
+  double turn = std::atan2(y, x);
+  q[0] = turn;
+  // Joint 7 points down, so which sign undoes joint 1's turn is read off the forward kinematics.
+  Eigen::VectorXd other = q;
+  q[6] = M_PI / 4 + turn;
+  other[6] = M_PI / 4 - turn;
+  return mdhTcp(q).linear()(0, 0) >= mdhTcp(other).linear()(0, 0) ? q : other;
+}
+
+JointSetpoint minimumJerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double t,
+                          double T) {
+  double s = std::clamp(t / T, 0.0, 1.0);
+  double blend = s * s * s * (10 - 15 * s + 6 * s * s);
+  double rate = 30 * s * s * (1 - s) * (1 - s) / T;
+  double accel = 60 * s * (1 - s) * (1 - 2 * s) / (T * T);
+  return JointSetpoint{from + blend * (to - from), rate * (to - from), accel * (to - from)};
 }
 
 }  // namespace btgc::sim::testing

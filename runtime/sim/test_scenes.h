@@ -29,7 +29,7 @@ struct SceneBuilder {
   BodyIndex table() { return fixtureBox("table", {1.0, 1.2, 0.04}, {0.5, 0, -0.02}); }
 };
 
-// Loads the scene's robots and builds the world; fails the test (CHECK) on diagnostics.
+// Loads the scene's robots and builds the world; throws std::runtime_error on diagnostics.
 std::unique_ptr<World> buildWorld(const SceneBuilder& builder, const WorldOptions& options = {});
 
 // A Panda posture with the hand pointing down in front of the robot.
@@ -42,5 +42,13 @@ Eigen::Isometry3d mdhTcp(const Eigen::VectorXd& q);
 // A planar posture (q1 = q3 = q5 = 0, q7 = pi/4) with the hand pointing down and the TCP at
 // (x, 0, z) in the base frame, by Newton's method on q2 and q4 from the ready pose.
 Eigen::VectorXd handDownAt(double x, double z);
+
+// The same with the TCP at (x, y, z) in the base frame: joint 1 turns towards the point and
+// joint 7 turns back so that the hand's x axis stays along the base's x axis.
+Eigen::VectorXd handDownAbove(double x, double y, double z);
+
+// Minimum-jerk interpolation: the setpoint at time t of a move from `from` to `to` lasting T.
+JointSetpoint minimumJerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double t,
+                          double T);
 
 }  // namespace btgc::sim::testing

@@ -11,7 +11,7 @@ namespace btgc::sim {
 namespace {
 
 // Grasps are checked between chunks of at most this much simulated time.
-constexpr double kGraspCheckInterval = 0.005;  // s
+constexpr double kGraspCheckInterval = 0.01;  // s
 
 const std::string kFloorName = "floor";
 
@@ -30,14 +30,18 @@ SimTK::Transform toSimTK(const Eigen::Isometry3d& X) {
   SimTK::Mat33 R;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) R[i][j] = X.linear()(i, j);
-  SimTK::Rotation rotation;
-  rotation.setRotationFromApproximateMat33(R);
-  return SimTK::Transform(rotation, toSimTK(Eigen::Vector3d(X.translation())));
+  return SimTK::Transform(SimTK::Rotation(R), toSimTK(Eigen::Vector3d(X.translation())));
 }
 
 // ---------- Impl helpers
 
-void World::Impl::reinitialize(SimTK::State& state) { integrator->initialize(state); }
+void World::Impl::reinitialize(SimTK::State& state) {
+  statistics.steps += integrator->getNumStepsTaken();
+  statistics.attempts += integrator->getNumStepsAttempted();
+  statistics.realizations += integrator->getNumRealizations();
+  statistics.restarts += 1;
+  integrator->initialize(state);
+}
 
 std::size_t World::Impl::robotIndex(BodyIndex body) const {
   if (body >= robot_of_body.size() || !robot_of_body[body])
@@ -171,12 +175,7 @@ Eigen::Isometry3d World::tcpPose(BodyIndex robot) const {
 void World::setGripperCommand(BodyIndex robot, double width) {
   RobotInstance& r = impl_->robot(robot);
   RobotControl& control = r.control;
-  width = std::clamp(width, 0.0, gripperMaxWidth(robot));
-  double measured = gripperWidth(robot);
-  bool was_closing = control.gripper_command < control.widest_since_close;
-  if (width < measured && !was_closing) control.widest_since_close = measured;
-  if (width >= measured) control.widest_since_close = measured;
-  control.gripper_command = width;
+  control.gripper_command = std::clamp(width, 0.0, gripperMaxWidth(robot));
 }
 
 double World::gripperCommand(BodyIndex robot) const {
@@ -250,7 +249,8 @@ std::vector<Contact> World::contacts(BodyIndex object, double tolerance) const {
       out.push_back(fresh);
       it = out.end() - 1;
     }
-    double force = impl_->options.contact_stiffness * std::max(c.depth, 0.0);
+    double force = impl_->options.contact_stiffness * solids[c.probe_solid].point_weight *
+                   std::max(c.depth, 0.0);
     it->normal += normal;
     it->centre = (it->centre * it->points + toEigen(c.point)) / (it->points + 1);
     it->points += 1;
@@ -315,9 +315,17 @@ void World::placeInHand(BodyIndex robot, BodyIndex object, double yaw) {
     finger.setOneU(s, 0, 0);
   }
   instance.control.gripper_command = instance.control.held_width;
-  instance.control.widest_since_close = instance.control.held_width;
+  instance.control.width_at_last_check = instance.control.held_width;
   w.contact->clearAnchors(s);
   w.reinitialize(s);
+}
+
+WorldStatistics World::statistics() const {
+  WorldStatistics out = impl_->statistics;
+  out.steps += impl_->integrator->getNumStepsTaken();
+  out.attempts += impl_->integrator->getNumStepsAttempted();
+  out.realizations += impl_->integrator->getNumRealizations();
+  return out;
 }
 
 // ---------- snapshots

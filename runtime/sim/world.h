@@ -90,6 +90,14 @@ class WorldSnapshot {
   std::shared_ptr<const Data> data_;
 };
 
+// Integrator effort so far (for benchmarks and tuning).
+struct WorldStatistics {
+  long steps = 0;           // accepted integrator steps
+  long attempts = 0;        // attempted steps, including rejected ones
+  long restarts = 0;        // integrator re-initialisations (grasps, releases, teleports)
+  long realizations = 0;    // evaluations of the forces and accelerations
+};
+
 class World {
  public:
   // Builds the world. `robots` must hold the model of every robot's urdf_path (loadSceneRobots).
@@ -152,6 +160,8 @@ class World {
   // Moves the object onto the hand's grasp frame (its graspPoint at the TCP, its z axis against
   // the approach direction, yaw `yaw` about the approach axis), closes the fingers on it and welds.
   void placeInHand(BodyIndex robot, BodyIndex object, double yaw = 0);
+
+  WorldStatistics statistics() const;
 
   // ---- snapshots
   WorldSnapshot snapshot() const;

@@ -306,6 +306,13 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
 
   w.system.realizeTopology();
   SimTK::State state = w.system.getDefaultState();
+  w.system.realizeModel(state);
+  for (RobotInstance& robot : w.robots) {
+    for (SimTK::MobilizedBodyIndex b : robot.arm_mobods)
+      robot.arm_u.push_back(w.matter.getMobilizedBody(b).getFirstUIndex(state));
+    for (SimTK::MobilizedBodyIndex b : robot.finger_mobods)
+      robot.finger_u.push_back(w.matter.getMobilizedBody(b).getFirstUIndex(state));
+  }
   for (const auto& [index, object] : w.objects)
     w.matter.getMobilizedBody(object.mobod).setQToFitTransform(state, scenePose(w.bodies[index].pose));
   for (RobotInstance& robot : w.robots) {
@@ -322,7 +329,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
     }
     robot.control.setpoint = JointSetpoint{q, Eigen::VectorXd::Zero(q.size()), {}};
     robot.control.gripper_command = open;
-    robot.control.widest_since_close = open;
+    robot.control.width_at_last_check = open;
   }
   w.system.realize(state, SimTK::Stage::Position);
   for (RobotInstance& robot : w.robots) refreshControlGains(w, state, robot);

@@ -24,6 +24,8 @@ struct ContactSolid {
   SimTK::Vec3 half_extents{0};               // Box; Sphere: radius in [0]; HalfSpace: height in [2]
   std::vector<SimTK::Vec3> probes;           // in the solid's frame
   double bounding_radius = 0;                // about the solid's origin; HalfSpace: infinite
+  // Stiffness share of each probe point: a face lattice of n points is as stiff as 4 corners.
+  double point_weight = 1;
   bool is_static = true;
 };
 
@@ -40,7 +42,7 @@ struct RobotControl {
   JointSetpoint setpoint;        // read by the controller force
   Eigen::VectorXd kp, kd;        // gains; kd from the mass matrix at the last setpoint
   double gripper_command = 0;    // commanded opening width
-  double widest_since_close = 0; // measured opening when the current close command began
+  double width_at_last_check = 0;  // measured opening at the previous grasp check
   std::optional<BodyIndex> held;
   std::size_t held_weld = 0;     // into World::Impl::welds, when held
   double held_width = 0;         // the held object's width between the fingers
@@ -52,6 +54,7 @@ struct RobotInstance {
   std::map<std::string, SimTK::MobilizedBodyIndex> link_mobods;
   std::vector<SimTK::MobilizedBodyIndex> arm_mobods;     // one per arm joint (1 dof each)
   std::vector<SimTK::MobilizedBodyIndex> finger_mobods;  // one per gripper joint
+  std::vector<int> arm_u, finger_u;  // their mobility (u) indices, fixed once the model is built
   std::vector<std::string> joint_names;
   std::vector<JointLimit> limits;
   std::vector<JointLimit> finger_limits;
@@ -94,6 +97,7 @@ struct World::Impl {
 
   std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator;
   const class ContactForce* contact = nullptr;  // owned by the force subsystem
+  WorldStatistics statistics;                    // totals of integrators replaced by restarts
 
   const SimTK::State& state() const { return integrator->getState(); }
   // Replaces the integrator's state (after a teleport or a weld change) and restarts it.
@@ -128,7 +132,7 @@ bool addFixture(World::Impl& world, BodyIndex index, const model::SceneBody& bod
 SimTK::Transform scenePose(const model::Pose& pose);
 // The weld variants of one (robot, object) pair: the object's grasp frame (its z against the
 // approach axis) at the TCP, at kGraspYawVariants yaws about the approach axis.
-inline constexpr int kGraspYawVariants = 24;
+inline constexpr int kGraspYawVariants = 12;  // every 30 deg: a grasp snaps by at most 15 deg
 SimTK::Transform graspFrameOnObject(const ObjectInstance& object);
 SimTK::Transform graspFrameOnHand(double yaw);
 
