@@ -73,8 +73,10 @@ int main() {
   std::printf("%-42s %6s %7s %7s %8s %8s %6s %6s\n", "scene", "sim s", "wall s", "cpu s",
               "RTF wall", "RTF cpu", "steps", "tried");
 
-  {
-    auto w = testing::buildWorld(blocksScene(true));
+  for (double accuracy : {1e-3, 1e-2}) {
+    btgc::sim::WorldOptions options;
+    options.accuracy = accuracy;
+    auto w = testing::buildWorld(blocksScene(true), options);
     BodyIndex panda = *w->findBody("panda");
     w->setJointPositions(panda, testing::readyPose());
     std::vector<Eigen::VectorXd> poses = {testing::handDownAbove(0.45, -0.15, 0.15),
@@ -84,7 +86,9 @@ int main() {
       for (int cycle = 0; cycle < 4; ++cycle)
         for (const Eigen::VectorXd& q : poses) move(*w, panda, q, 1.0);
     });
-    report("tabletop: Panda moving, 4 blocks", *w, t);
+    report(accuracy < 5e-3 ? "tabletop: Panda moving, 4 blocks"
+                           : "  the same at accuracy 1e-2",
+           *w, t);
   }
 
   {

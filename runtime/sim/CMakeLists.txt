@@ -23,4 +23,4 @@ add_executable(btgc_sim_test
   arm_controller_test.cpp grasp_test.cpp world_test.cpp)
 target_link_libraries(btgc_sim_test PRIVATE btgc_sim btgc_sim_testing SimTKcommon SimTKmath
                                             SimTKsimbody urdfdom::urdfdom_model doctest::doctest)
-doctest_discover_tests(btgc_sim_test TEST_PREFIX "sim: ")
+doctest_discover_tests(btgc_sim_test TEST_PREFIX "sim/")

@@ -46,7 +46,7 @@ Eigen::VectorXd liftDelta() {
   return testing::handDownAt(0.5, 0.40) - testing::handDownAt(0.5, 0.25);
 }
 
-TEST_CASE("closing around a block welds it; lifting carries it; opening drops it") {
+TEST_CASE("closing around a block welds it, lifting carries it, opening drops it") {
   GraspScene s;
   CHECK_FALSE(s.w->heldObject(s.panda));
   s.w->setGripperCommand(s.panda, 0.0);
