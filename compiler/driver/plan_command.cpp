@@ -1,5 +1,6 @@
 #include "compiler/driver/plan_command.h"
 
+#include <cstdio>
 #include <ostream>
 
 #include "compiler/base/atomic_file.h"
@@ -100,18 +101,24 @@ std::size_t simulate(const model::Domain& domain, const plan::PlanResult& result
   return failures;
 }
 
+std::string milliseconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f ms", seconds * 1e3);
+  return text;
+}
+
 void printStats(const model::Domain& domain, const plan::PlanResult& result, DriverContext& context) {
   const model::TaskSet& set = domain.task_sets[result.task_set];
   const plan::GroundingSummary& g = result.grounding;
   context.err << domain.nameOf(set.name) << ": " << g.facts << " facts, " << g.actions
               << " ground actions, " << g.mutex_pairs << " mutex pairs ("
-              << g.seconds * 1e3 << " ms)\n";
+              << milliseconds(g.seconds) << ")\n";
   for (const plan::TaskPlan& t : result.tasks) {
     context.err << "  " << domain.nameOf(set.tasks[t.task].name) << ": ";
     if (t.outcome == plan::SearchOutcome::Solved) context.err << "cost " << t.cost << ", ";
     else context.err << "no tree, ";
     context.err << t.stats.expanded << " expanded, " << t.stats.generated << " generated, "
-                << t.stats.seconds * 1e3 << " ms\n";
+                << milliseconds(t.stats.seconds) << "\n";
   }
 }
 

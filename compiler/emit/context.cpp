@@ -51,6 +51,9 @@ std::string ContextText(const model::Domain& d, const model::TaskSet& set,
         << " can never hold: no action changes it and it is false initially\n";
   for (const model::GroundLiteral& g : c.unreachable_goals)
     out << "  goal " << d.toString(g, set) << " is unreachable: no sequence of actions achieves it\n";
+  for (const auto& [a, b] : c.conflicting_goals)
+    out << "  goals " << d.toString(a, set) << " and " << d.toString(b, set)
+        << " never hold together: every state that has one lacks the other\n";
   for (const plan::MissingAchiever& m : c.missing_achievers) {
     out << "  nothing adds " << d.toString(m.literal, set) << " and it is false initially";
     if (!m.needed_by.empty()) out << "; needed by " << actions(d, set, m.needed_by);
@@ -105,6 +108,10 @@ std::string ContextJson(const model::Domain& d, const model::TaskSet& set,
   j["stopped_by"] = c.stopped_by.empty() ? JsonValue(nullptr) : JsonValue(c.stopped_by);
   j["impossible_goals"] = lits(c.impossible_goals);
   j["unreachable_goals"] = lits(c.unreachable_goals);
+  JsonValue conflicting_goals = JsonValue::array();
+  for (const auto& [a, b] : c.conflicting_goals)
+    conflicting_goals.push_back({d.toString(a, set), d.toString(b, set)});
+  j["conflicting_goals"] = conflicting_goals;
   JsonValue missing = JsonValue::array();
   for (const plan::MissingAchiever& m : c.missing_achievers) {
     JsonValue e;

@@ -35,6 +35,11 @@ std::string Dot(const model::Domain& domain, const std::vector<model::BehaviorTr
 // {"format": "btgc-behavior-trees", "version": 1, "trees": [{"id", "task_set", "task", "root"}]}.
 std::string Json(const model::Domain& domain, const std::vector<model::BehaviorTree>& trees);
 
+// A whole planning run as one JSON document: the trees of the solved tasks (as Json() writes
+// them), and for each task its outcome, cost, plan, search counts (no timings: the document is
+// reproducible) and, when it was not solved, its planning context (as ContextJson() writes it).
+std::string PlanJson(const model::Domain& domain, const std::vector<plan::PlanResult>& results);
+
 // An indented drawing for terminals, one tree after another.
 std::string Text(const model::Domain& domain, const std::vector<model::BehaviorTree>& trees);
 std::string Text(const model::Domain& domain, const model::TaskSet& set, const model::BtNode& root);

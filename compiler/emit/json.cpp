@@ -14,6 +14,7 @@ namespace {
 
 using JsonValue = nlohmann::ordered_json;
 
+
 JsonValue nodeJson(const model::Domain& d, const model::TaskSet& set, const model::BtNode& n) {
   using Kind = model::BtNode::Kind;
   JsonValue j;
@@ -37,6 +38,52 @@ JsonValue nodeJson(const model::Domain& d, const model::TaskSet& set, const mode
 }
 
 }  // namespace
+
+namespace {
+
+const char* outcomeName(plan::SearchOutcome outcome) {
+  switch (outcome) {
+    case plan::SearchOutcome::Solved: return "solved";
+    case plan::SearchOutcome::Unsolvable: return "unsolvable";
+    case plan::SearchOutcome::LimitReached: return "limit-reached";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string PlanJson(const model::Domain& domain, const std::vector<plan::PlanResult>& results) {
+  std::vector<model::BehaviorTree> trees;
+  for (const plan::PlanResult& r : results)
+    for (const plan::TaskPlan& t : r.tasks)
+      if (t.tree) trees.push_back(*t.tree);
+  JsonValue out = JsonValue::parse(Json(domain, trees));
+  JsonValue tasks = JsonValue::array();
+  for (const plan::PlanResult& r : results) {
+    const model::TaskSet& set = domain.task_sets.at(r.task_set);
+    for (const plan::TaskPlan& t : r.tasks) {
+      JsonValue task;
+      task["task_set"] = domain.nameOf(set.name);
+      task["task"] = domain.nameOf(set.tasks.at(t.task).name);
+      task["outcome"] = outcomeName(t.outcome);
+      if (t.outcome == plan::SearchOutcome::Solved) {
+        task["cost"] = t.cost;
+        JsonValue steps = JsonValue::array();
+        for (const plan::ActionInstance& a : t.plan) steps.push_back(actionText(domain, set, a));
+        task["plan"] = steps;
+      }
+      task["stats"] = {{"expanded", t.stats.expanded},
+                       {"generated", t.stats.generated},
+                       {"pruned_mutex", t.stats.pruned_mutex},
+                       {"pruned_duplicate", t.stats.pruned_duplicate},
+                       {"pruned_subsumed", t.stats.pruned_subsumed}};  // no timings: output is reproducible
+      if (t.context) task["context"] = JsonValue::parse(ContextJson(domain, set, *t.context));
+      tasks.push_back(std::move(task));
+    }
+  }
+  out["tasks"] = std::move(tasks);
+  return out.dump(2, ' ', false, JsonValue::error_handler_t::replace) + "\n";
+}
 
 std::string Json(const model::Domain& domain, const std::vector<model::BehaviorTree>& trees) {
   std::set<std::uint32_t> sets;

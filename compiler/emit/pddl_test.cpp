@@ -133,6 +133,10 @@ std::optional<double> optimalCost(const std::string& domain_text, const std::str
       Ground g;
       for (std::size_t i = 1; i < parts[":precondition"]->list.size(); ++i) {
         const Sexp& l = parts[":precondition"]->list[i];
+        if (l.list[0].atom == "not" && l.list[1].list[0].atom == "=") {  // (not (= ?a ?b))
+          if (binding.at(l.list[1].list[1].atom) == binding.at(l.list[1].list[2].atom)) return;
+          continue;
+        }
         if (l.list[0].atom == "not") g.neg.push_back(atomText(l.list[1], binding));
         else g.pos.push_back(atomText(l, binding));
       }
@@ -220,10 +224,12 @@ TEST_CASE("the exported PDDL has the same optimal plans as the model") {
 
 TEST_CASE("requirements are declared as the domain uses them") {
   std::string plain = emit::Pddl(plan::testing::blocksFourOpTower(3)).domain;
-  CHECK(plain.find("(:requirements :strips :typing)") != std::string::npos);
+  CHECK(plain.find("(:requirements :strips :typing :equality :negative-preconditions)") !=
+        std::string::npos);
+  CHECK(plain.find(":precondition (and (not (= ?x ?y)) (Holding ?x) (Clear ?y))") != std::string::npos);
   CHECK(plain.find("total-cost") == std::string::npos);
   emit::PddlFiles rich = emit::Pddl(emit::testing::stackDomain());
-  CHECK(rich.domain.find("(:requirements :strips :typing :negative-preconditions "
+  CHECK(rich.domain.find("(:requirements :strips :typing :equality :negative-preconditions "
                          ":conditional-effects :action-costs)") != std::string::npos);
   CHECK(rich.domain.find("(forall (?w0 - surface) (not (On ?x ?w0)))") != std::string::npos);
   CHECK(rich.domain.find("(increase (total-cost) 2)") != std::string::npos);

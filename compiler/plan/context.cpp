@@ -124,6 +124,14 @@ PlanningContext BuildContext(const GroundingResult& grounding, const TaskAnalysi
       explainer.explain(f, model::kNone);
     }
 
+  for (std::size_t i = 0; i < goal.facts.size(); ++i)
+    for (std::size_t j = i + 1; j < goal.facts.size(); ++j) {
+      FactId a = goal.facts[i], b = goal.facts[j];
+      if (analysis.reachable(a) && analysis.reachable(b) && analysis.mutex(a, b) &&
+          context.conflicting_goals.size() < kMaxListed)
+        context.conflicting_goals.push_back({task.literal(a), task.literal(b)});
+    }
+
   std::vector<bool> in_init(task.numFacts(), false);
   for (FactId f : task.init) in_init[f] = true;
   for (std::uint32_t node : search.closest) {

@@ -169,3 +169,21 @@ TEST_CASE("an expansion limit is reported as the reason") {
   CHECK(name(chain, c.closest[0].then[0]) == "Walk(c, d)");
   CHECK(c.sketch.kind == model::BtNode::Kind::ReactiveFallback);
 }
+
+TEST_CASE("goal literals that never hold together are named") {
+  testing::DomainBuilder b("hands");
+  b.type("arm");
+  b.type("block");
+  b.predicate("Holding", {{"r", "arm"}, {"x", "block"}});
+  b.predicate("HandEmpty", {{"r", "arm"}});
+  b.action("Pick", {{"r", "arm"}, {"x", "block"}}, "HandEmpty(r)", "Holding(r, x)", "HandEmpty(r)");
+  b.taskSet("T", {{"panda", "arm"}, {"a", "block"}, {"b", "block"}}, "HandEmpty(panda)");
+  b.task(0, "both", "Holding(panda, a), Holding(panda, b)");
+  model::Domain d = b.take();
+  PlanResult r = Plan(d, 0, {});
+  const PlanningContext& c = contextOf(r);
+  CHECK(c.unreachable_goals.empty());
+  REQUIRE(c.conflicting_goals.size() == 1);
+  CHECK(d.toString(c.conflicting_goals[0].first, d.task_sets[0]) == "Holding(panda, a)");
+  CHECK(d.toString(c.conflicting_goals[0].second, d.task_sets[0]) == "Holding(panda, b)");
+}

@@ -168,6 +168,8 @@ void Grounder::enumerate(const model::ActionSchema& schema, std::size_t param,
   const model::Parameter& p = schema.params[param];
   if (!p.type.is_object) return;  // action parameters are object-typed; the checker says so
   for (ObjectIndex o : d_.objectsOfType(set_, p.type.object_type)) {
+    // Distinct parameters name distinct objects (Stack(r, x, s) never stacks x on itself).
+    if (std::find(binding.begin(), binding.end(), o) != binding.end()) continue;
     binding.push_back(o);
     bool ok = true;
     for (const model::Literal* lit : checks_after_param_[param + 1])

@@ -1,8 +1,10 @@
 // Grounding: action schemas and predicates of a Domain instantiated over one task set's typed
 // objects, into the index-based SymbolicTask the planner searches.
 //
-// - Parameters range over Domain::objectsOfType; constants are resolved by name in the task set;
-//   `_` in a del literal stands for every object of the predicate parameter's type.
+// - Parameters range over Domain::objectsOfType, and distinct parameters of one action take
+//   distinct objects (Stack(r, x, s) never puts x on itself; a dual-arm lift needs two arms);
+//   constants are resolved by name in the task set; `_` in a del literal stands for every object
+//   of the predicate parameter's type.
 // - Static facts (never added or deleted) are compiled away: a precondition on a static atom is
 //   dropped when it holds initially, and the action is dropped (and recorded) when it does not.
 //   Static relations that have initial facts (InReach(r, s), Road(a, b)) filter the bindings

@@ -131,7 +131,7 @@ TEST_CASE("a precondition nothing adds drops the action and says why") {
   GroundingResult g = Ground(d, 0);
   // Clear has no initial facts and no achiever: every Stack is dropped.
   CHECK(g.task.actions.empty());
-  REQUIRE(g.dropped.size() == 4);
+  REQUIRE(g.dropped.size() == 2);  // Stack(a, b) and Stack(b, a)
   const DroppedAction& first = g.dropped[0];
   CHECK(d.toString(first.blocking, d.task_sets[0]).rfind("Clear(", 0) == 0);
   REQUIRE(first.adds.size() == 1);
@@ -172,4 +172,18 @@ TEST_CASE("constants resolve by name in the task set") {
   GroundingResult g = Ground(d, 0);
   REQUIRE(g.task.actions.size() == 1);
   CHECK(factNames(g, d, g.task.actions[0].add) == std::vector<std::string>{"On(a, shelf)"});
+}
+
+TEST_CASE("distinct parameters take distinct objects") {
+  DomainBuilder b("distinct");
+  b.type("block");
+  b.predicate("On", {{"x", "block"}, {"y", "block"}});
+  b.action("Stack", {{"x", "block"}, {"y", "block"}}, "", "On(x, y)", "");
+  b.taskSet("T", {{"a", "block"}, {"b", "block"}, {"c", "block"}}, "");
+  b.task(0, "g", "On(a, b)");
+  model::Domain d = b.take();
+  GroundingResult g = Ground(d, 0);
+  // 3 x 2 ordered pairs, no Stack(a, a).
+  CHECK(actionNames(g, d) == std::vector<std::string>{"Stack(a, b)", "Stack(a, c)", "Stack(b, a)",
+                                                      "Stack(b, c)", "Stack(c, a)", "Stack(c, b)"});
 }

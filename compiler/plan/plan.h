@@ -78,6 +78,8 @@ struct PlanningContext {
   std::string stopped_by;  // empty: the search space was exhausted; else the limit that stopped it
   std::vector<model::GroundLiteral> impossible_goals;   // static and false initially
   std::vector<model::GroundLiteral> unreachable_goals;  // no action sequence makes them true
+  // Pairs of goal literals that are each reachable but never hold together (h² mutexes).
+  std::vector<std::pair<model::GroundLiteral, model::GroundLiteral>> conflicting_goals;
   std::vector<MissingAchiever> missing_achievers;
   std::vector<UnreachablePrecondition> unreachable_preconditions;
   std::vector<ConflictingPreconditions> conflicting_preconditions;

@@ -33,7 +33,7 @@ TEST_CASE("every task of a set is planned in one call") {
     CHECK(t.tree->task_set == 0);
     CHECK_FALSE(t.context.has_value());
   }
-  CHECK(r.grounding.actions == 2 * 2 * 2);
+  CHECK(r.grounding.actions == 2 * 2);  // two blocks, from and to distinct
   // Only the chosen tasks when asked.
   PlanOptions options;
   options.tasks = {1};

@@ -5,7 +5,7 @@
 //     straight from the random problem, reaches the goal from the initial state;
 //   - the cost of a uniform-cost (and A*) plan equals the optimal plan cost.
 // The brute force reads the random problem, not the planner's grounding, so grounding (static
-// facts, complements, wildcards) is under test too.
+// facts, complements, wildcards, distinct parameters) is under test too.
 #include <doctest/doctest.h>
 
 #include <functional>
@@ -49,7 +49,7 @@ struct ProblemSpec {
 ProblemSpec randomProblem(std::mt19937_64& rng, bool with_arguments) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<std::uint64_t>(n)); };
   ProblemSpec p;
-  p.objects = with_arguments ? 1 + pick(2) : 1;
+  p.objects = with_arguments ? 1 + pick(3) : 1;
   int predicates = with_arguments ? 2 + pick(2) : 3 + pick(5);
   for (int i = 0; i < predicates; ++i) p.predicate_arity.push_back(with_arguments ? pick(3) : 0);
   auto literal = [&](int arity, bool allow_wildcard) {
@@ -199,6 +199,9 @@ BruteForce bruteForce(const ProblemSpec& p) {
           out = std::move(next);
         }
       };
+      bool distinct = true;  // distinct parameters take distinct objects
+      for (std::size_t x = 0; x < binding.size(); ++x)
+        for (std::size_t y = x + 1; y < binding.size(); ++y) distinct &= binding[x] != binding[y];
       bt::GroundActionModel g;
       g.action = static_cast<model::ActionId>(a);
       for (int o : binding) g.args.push_back(static_cast<model::ObjectIndex>(o));
@@ -215,8 +218,10 @@ BruteForce bruteForce(const ProblemSpec& p) {
         resolve(l, argsets);
         for (const auto& args : argsets) g.del.push_back(atom(l.predicate, args));
       }
-      bf.model.actions.push_back(g);
-      bf.costs.push_back(spec.cost);
+      if (distinct) {
+        bf.model.actions.push_back(g);
+        bf.costs.push_back(spec.cost);
+      }
       std::size_t i = 0;
       while (i < binding.size() && ++binding[i] == p.objects) binding[i++] = 0;
       if (i == binding.size()) break;

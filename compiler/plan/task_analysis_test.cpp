@@ -47,9 +47,7 @@ TEST_CASE("relaxed costs count actions from the initial state") {
   CHECK(a.h_max[find(g, d, "On(b1, b2)")] == 2);
   // h_add counts Holding(b1) (1) and Clear(b2) (0) plus the action: 2.
   CHECK(a.h_add[find(g, d, "On(b1, b2)")] == 2);
-  // Stacking b1 on itself needs Holding(b1) and Clear(b1) together: never.
-  for (GroundActionId i = 0; i < g.task.actions.size(); ++i)
-    if (g.task.actionName(i, &d, &d.task_sets[0]) == "Stack(b1, b1)") CHECK_FALSE(a.action_reachable[i]);
+  for (GroundActionId i = 0; i < g.task.actions.size(); ++i) CHECK(a.action_reachable[i]);
 }
 
 TEST_CASE("unreachable facts are incompatible with everything") {
