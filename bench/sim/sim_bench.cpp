@@ -124,5 +124,20 @@ int main() {
                   end.z(), on_b ? "resting on" : "NOT on");
     report("pick a, place on b (one trial)", *w, t, note);
   }
+  {
+    // What a grounding trial pays before it starts: building a world, or restoring a snapshot.
+    const int repeats = 20;
+    SceneBuilder scene = blocksScene(true);
+    auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) testing::buildWorld(scene);
+    double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto w = testing::buildWorld(scene);
+    btgc::sim::WorldSnapshot snapshot = w->snapshot();
+    start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) w->restore(snapshot);
+    double restore = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\nbuild the tabletop world (URDF load included): %.2f ms; restore a snapshot: %.3f ms\n",
+                1e3 * build / repeats, 1e3 * restore / repeats);
+  }
   return 0;
 }
