@@ -88,3 +88,30 @@ TEST_CASE("one arm lifts 1 kg at 0.6 m but not 15 kg: joint 2 saturates") {
 
 }  // namespace
 }  // namespace btgc::sim
+
+namespace btgc::sim {
+namespace {
+
+TEST_CASE("setpoints beyond the joint limits are held at the limits") {
+  testing::SceneBuilder b;
+  BodyIndex panda = b.robot("panda", {0, 0, 0});
+  auto w = testing::buildWorld(b);
+  w->setJointPositions(panda, testing::readyPose());
+  Eigen::VectorXd beyond = testing::readyPose();
+  beyond[3] = 0.5;   // joint 4 tops out at -0.0698 rad
+  beyond[0] = -4.0;  // joint 1 bottoms out at -2.8973 rad
+  const double duration = 3.0, dt = 0.01;
+  Eigen::VectorXd from = testing::readyPose();
+  for (double t = dt; t <= duration + 1e-9; t += dt) {
+    w->setSetpoint(panda, testing::minimumJerk(from, beyond, t, duration));
+    w->advance(dt);
+  }
+  w->settle(0.5);
+  const auto& limits = w->jointLimits(panda);
+  CHECK(w->q(panda)[3] == doctest::Approx(limits[3].upper).epsilon(1e-3));
+  CHECK(w->q(panda)[0] == doctest::Approx(limits[0].lower).epsilon(1e-3));
+  CHECK(w->setpoint(panda).q[3] == limits[3].upper);
+}
+
+}  // namespace
+}  // namespace btgc::sim
