@@ -26,3 +26,6 @@ add_executable(btgc_driver_test driver_test.cpp driver_context_test.cpp)
 target_link_libraries(btgc_driver_test PRIVATE btgc_driver doctest::doctest)
 target_compile_definitions(btgc_driver_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_driver_test TEST_PREFIX "driver: ")
+
+# btgc plan and btgc export.
+target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_test.cpp)
