@@ -17,8 +17,14 @@ if(TARGET btgc_sim)
   target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
   list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
                         arm_run_context_test.cpp)
-  # Scenes are built in code with the simulation's own test helper.
-  list(APPEND arm_test_libs btgc_arm btgc_sim_testing)
+  list(APPEND arm_test_libs btgc_arm)
+  # Scenes are built in code with the simulation's own test helper (runtime/sim/test_scenes.h);
+  # compiled here when runtime/sim does not publish it as a library.
+  if(TARGET btgc_sim_testing)
+    list(APPEND arm_test_libs btgc_sim_testing)
+  else()
+    list(APPEND arm_tests ${BTGC_SOURCE_ROOT}/runtime/sim/test_scenes.cpp)
+  endif()
   # The end-to-end policy tests read the std templates and scenes through the checker.
   if(TARGET btgc_check)
     list(APPEND arm_tests policy_runner_test.cpp)
