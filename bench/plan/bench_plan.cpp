@@ -70,8 +70,9 @@ Row run(const std::string& name, const model::Domain& d, SearchMode mode, double
   options.search.subsumption = g_subsumption;
   options.analysis.h2_mutexes = g_mutexes;
   options.tree.scope = TreeScope::Path;
-  // A rough expansion cap derived from the time budget (>= 400k expansions per second).
-  if (max_seconds > 0) options.search.max_expansions = static_cast<std::size_t>(max_seconds * 2e6);
+  // An expansion cap derived from the time budget (about 500k expansions per second); a row
+  // that hits it shows "-" as its cost.
+  if (max_seconds > 0) options.search.max_expansions = static_cast<std::size_t>(max_seconds * 5e5);
   auto start = std::chrono::steady_clock::now();
   PlanResult r = Plan(d, 0, options);
   double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -112,7 +113,7 @@ void randomBlocks() {
     for (std::uint64_t seed = 1; seed <= 3; ++seed)
       for (SearchMode mode : {SearchMode::Ucs, SearchMode::AStar, SearchMode::Greedy})
         print(run("random n=" + std::to_string(n) + " seed " + std::to_string(seed),
-                  testing::blocksRandom(n, seed), mode, 20));
+                  testing::blocksRandom(n, seed), mode, 2));
 }
 
 void logisticsRows() {
@@ -132,7 +133,7 @@ void logisticsRows() {
     std::string name = "logistics " + std::to_string(c.size.cities) + "x" +
                        std::to_string(c.size.locations_per_city) + " p" +
                        std::to_string(c.size.packages);
-    for (SearchMode mode : c.modes) print(run(name, testing::logistics(c.size, 1), mode, 20));
+    for (SearchMode mode : c.modes) print(run(name, testing::logistics(c.size, 1), mode, 2));
   }
 }
 
