@@ -15,7 +15,7 @@ namespace btgc::arm {
 
 struct ArmOptions {
   MotionOptions motion;
-  double control_period = 0.005;        // s between setpoint updates (200 Hz)
+  double control_period = 0.01;         // s between setpoint updates (100 Hz)
   double settle_time = 1.0;             // s a hand motion may take after its trajectory ends
   double position_tolerance = 0.005;    // m: a hand motion has arrived when this close ...
   double orientation_tolerance = 0.05;  // rad (~3°) ... and this well aligned ...
