@@ -107,10 +107,11 @@ TEST_CASE("generated: a 10 MB line of unclosed literals") {
   corpus.checkBoth("/gen/long_garbage_line.btg");
 }
 
-TEST_CASE("generated: a 4 MB line of valid declarations") {
+TEST_CASE("generated: a 3 MB line of valid declarations") {
   Corpus corpus;
-  corpus.files.set("/gen/long_valid_line.btg",
-                   kHeader + "type t;\n" + repeat("predicate P(x: t); ", 200000) + "\n");
+  std::string line;
+  for (int i = 0; i < 150000; ++i) line += "predicate P" + std::to_string(i) + "(x: t); ";
+  corpus.files.set("/gen/long_valid_line.btg", kHeader + "type t;\n" + line + "\n");
   corpus.checkBoth("/gen/long_valid_line.btg");
 }
 
