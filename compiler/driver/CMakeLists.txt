@@ -29,3 +29,6 @@ doctest_discover_tests(btgc_driver_test TEST_PREFIX "driver: ")
 
 # btgc plan and btgc export.
 target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_test.cpp)
+
+# btgc check also loads every scene into the simulator (URDF files, simulable bodies).
+target_link_libraries(btgc_driver PRIVATE btgc_sim)
