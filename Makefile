@@ -16,8 +16,11 @@ configure: setup
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
+# The grounding command (`btgc ground`) is being built (issue 6); until it lands, the main job
+# checks the example, plans a behavior tree for every task and executes each symbolically.
 run: build
-	$(BTGC) ground $(EXAMPLE)
+	$(BTGC) check $(EXAMPLE)
+	$(BTGC) plan $(EXAMPLE) --all --simulate --format text
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
