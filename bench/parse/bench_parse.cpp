@@ -1,7 +1,8 @@
 // Parse/check benchmark: times Parse() alone, Check() (load + parse + imports + resolve + types)
-// and Lint() on one file, repeated, and reports the first (cold) and the best time of each and the
-// peak RSS. The first run is what a CLI user sees: ANTLR builds its DFA caches while it parses, so
-// later runs in the same process are faster (what the language server sees).
+// and Lint() on one file, repeated, and reports the best time of each and the peak RSS. Check runs
+// first in each round, so its first time is a cold start, what a CLI user sees: ANTLR builds its
+// DFA caches while it parses, and later parses in the process (what the language server sees)
+// are faster.
 //
 //   btgc_bench_parse FILE [--repeat N]      (bench/parse/run.sh generates FILE and runs this)
 #include <sys/resource.h>
@@ -69,39 +70,38 @@ int main(int argc, char** argv) {
   for (int round = 0; round < repeat; ++round) {
     {
       SourceMap sources;
-      FileId file = sources.add(path, *text);
       DiagnosticSink sink;
       auto start = Clock::now();
-      ast::File ast = Parse(sources, file, ParseOptions{}, sink);
-      parse_time.add(millisecondsSince(start));
-      declarations = ast.decls.size();
+      CheckResult result = Check(path, fs, sources, check_options, sink);
+      check_time.add(millisecondsSince(start));
+      if (result.domain) {
+        start = Clock::now();
+        Lint(*result.domain, result.files, LintOptions{}, sink);
+        lint_time.add(millisecondsSince(start));
+      }
+      diagnostics = sink.diagnostics().size();
+      errors = sink.errorCount();
     }
     SourceMap sources;
+    FileId file = sources.add(path, *text);
     DiagnosticSink sink;
     auto start = Clock::now();
-    CheckResult result = Check(path, fs, sources, check_options, sink);
-    check_time.add(millisecondsSince(start));
-    if (result.domain) {
-      start = Clock::now();
-      Lint(*result.domain, result.files, LintOptions{}, sink);
-      lint_time.add(millisecondsSince(start));
-    }
-    diagnostics = sink.diagnostics().size();
-    errors = sink.errorCount();
+    ast::File ast = Parse(sources, file, ParseOptions{}, sink);
+    parse_time.add(millisecondsSince(start));
+    declarations = ast.decls.size();
   }
 
   std::printf("file           %s\n", path.c_str());
   std::printf("size           %zu lines, %.1f MB, %zu declarations\n", lines,
               static_cast<double>(text->size()) / (1 << 20), declarations);
-  std::printf("               first (cold)      best of %d\n", repeat);
-  std::printf("parse          %8.1f ms      %8.1f ms   (%.0f lines/s at best)\n", parse_time.first,
-              parse_time.best, lines / (parse_time.best / 1e3));
-  std::printf("check          %8.1f ms      %8.1f ms   (load + parse + imports + resolve + types)\n",
-              check_time.first, check_time.best);
-  if (lint_time.measured())
-    std::printf("lint           %8.1f ms      %8.1f ms\n", lint_time.first, lint_time.best);
+  std::printf("check          %8.1f ms cold, %8.1f ms best of %d   (load, parse, imports, "
+              "resolve, types)\n", check_time.first, check_time.best, repeat);
+  std::printf("parse          %8.1f ms best (%.0f lines/s)\n", parse_time.best,
+              lines / (parse_time.best / 1e3));
+  if (lint_time.measured()) std::printf("lint           %8.1f ms best\n", lint_time.best);
   std::printf("peak RSS       %8.1f MB\n", peakRssKilobytes() / 1024.0);
-  std::printf("diagnostics    %zu (%zu errors)\n", diagnostics, errors);
+  std::printf("diagnostics    %zu errors, %zu lint warnings (the domain is synthetic, not sensible)\n",
+              errors, diagnostics - errors);
   // The generated domain is valid: an error means the checker (or the generator) is wrong.
   return errors == 0 ? 0 : 1;
 }
