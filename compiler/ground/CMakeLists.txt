@@ -8,10 +8,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(btgc_ground STATIC
   state.cpp schema.cpp evidence.cpp induce.cpp consistency.cpp contrast.cpp policy_sampler.cpp
+  system_file.cpp
   trial_pool.cpp
   grounding_context.cpp start_states.cpp verifier.cpp refiner.cpp completeness.cpp
   contextual_proposer.cpp cache.cpp ground.cpp report.cpp)
-target_link_libraries(btgc_ground PUBLIC btgc_plan btgc_model Threads::Threads
+target_link_libraries(btgc_ground PUBLIC btgc_plan btgc_emit btgc_ast btgc_model Threads::Threads
                                   PRIVATE nlohmann_json::nlohmann_json)
 
 # The symbolic fake world for tests and fast benchmarks.
@@ -19,10 +20,15 @@ add_library(btgc_ground_testing STATIC testing/fake_trial_runner.cpp testing/tab
 target_link_libraries(btgc_ground_testing PUBLIC btgc_ground)
 
 if(TARGET btgc_check)
-  add_executable(btgc_ground_test ground_test_main.cpp testing/ground_test_util.cpp
+  # Domains from .btg text through the real front end, for this folder's and runtime/trial's tests.
+  add_library(btgc_ground_test_util STATIC testing/ground_test_util.cpp)
+  target_link_libraries(btgc_ground_test_util PUBLIC btgc_check btgc_model)
+  target_compile_definitions(btgc_ground_test_util PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+
+  add_executable(btgc_ground_test ground_test_main.cpp
     ground_test.cpp refiner_test.cpp)
-  target_link_libraries(btgc_ground_test PRIVATE btgc_ground btgc_ground_testing btgc_check
-                                                 doctest::doctest)
+  target_link_libraries(btgc_ground_test PRIVATE btgc_ground btgc_ground_testing
+                                                 btgc_ground_test_util doctest::doctest)
   target_compile_definitions(btgc_ground_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
   doctest_discover_tests(btgc_ground_test TEST_PREFIX "ground: ")
 endif()

@@ -183,8 +183,8 @@ bool VerifiedCache::parse(const std::string& text, std::string* error) {
     return false;
   }
   entries_.clear();
-  for (const auto& [key, value] : j.value("actions", json::object()).items())
-    entries_[key] = value.dump();
+  const json actions = j.value("actions", json::object());  // items() must not outlive it
+  for (const auto& [key, value] : actions.items()) entries_[key] = value.dump();
   return true;
 }
 

@@ -90,6 +90,15 @@ void senseInitialStates(GroundingContext& ctx) {
       if (!wanted.holds(a))
         ctx.notes.push_back("task set " + name + ": the world senses " + atomText(ctx.domain, set, a) +
                             ", which init does not declare");
+    // What the author does not mention, the world says: those atoms complete the init.
+    std::vector<bool> mentioned(ctx.domain.predicates.size(), false);
+    for (const model::GroundLiteral& l : set.init) mentioned[l.predicate] = true;
+    for (const model::Task& task : set.tasks)
+      for (const model::GroundLiteral& l : task.goal) mentioned[l.predicate] = true;
+    for (const Atom& a : result.start.atoms())
+      if (ctx.observable[a.predicate] && !mentioned[a.predicate] && !ctx.declared[a.predicate])
+        ctx.sensed_init[t].push_back(a);
+    for (const Atom& a : ctx.sensed_init[t]) ctx.domain.task_sets[t].init.push_back(toLiteral(a));
     // Trials start from the initial state as sensed (a complete arrangement), not as declared.
     for (PoolState& p : ctx.pool)
       if (p.task_set == t && p.origin == "init") {
@@ -182,6 +191,27 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
   }
 }
 
+// The grounded file checks into result.domain, whose actions are the verified models as
+// written: cache them under that file's keys too, so that grounding it again finds every
+// action verified and runs no trial.
+void rememberGrounded(const GroundResult& result, TrialRunner& runner, const GroundOptions& options,
+                      VerifiedCache* cache) {
+  if (!cache || !result.domain) return;
+  GroundingContext again(*result.domain, runner, options, nullptr);
+  for (std::uint32_t i = 0; i < again.schemas.size(); ++i) {
+    const Schema& schema = again.schemas[i].schema;
+    for (const GroundedAction& a : result.actions) {
+      if (a.status != ActionStatus::Verified || a.schema.name(*result.domain) != schema.name(*result.domain))
+        continue;
+      CachedAction entry;
+      entry.params = schema.decl.params;
+      entry.verified = Verified{a.model, a.policy, a.hyperparameters, false};
+      entry.stats = a.stats;
+      cache->put(cacheKey(again, i), *result.domain, schema, entry);
+    }
+  }
+}
+
 }  // namespace
 
 GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const GroundOptions& options,
@@ -232,7 +262,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
     result.stopped_by = ctx.stopReason();
 
   // ---- the result
-  result.domain = buildDomain(ctx, ModelSet::Verified);
+  std::shared_ptr<model::Domain> grounded = buildDomain(ctx, ModelSet::Verified);
   result.tasks = final_check.tasks;
   result.complete = final_check.all();
   result.interrupted = result.stopped_by == "budget" || result.stopped_by == "interrupt";
@@ -240,6 +270,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
   result.candidates_proposed = ctx.candidates_proposed;
   result.candidates_verified = ctx.candidates_verified;
   result.trials = ctx.log.size();
+  result.trial_log.assign(ctx.log.begin(), ctx.log.end());
   result.refinements = ctx.refinements;
   result.notes = ctx.notes;
   bool consistent = true;
@@ -274,6 +305,27 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
     result.actions.push_back(std::move(a));
   }
   result.consistent = consistent;
+  std::vector<bool> used(ctx.domain.predicates.size(), false);
+  for (const GroundedAction& a : result.actions)
+    if (a.status == ActionStatus::Verified)
+      for (const auto* clause : {&a.model.pre, &a.model.add, &a.model.del})
+        for (const model::Literal& l : *clause) used[l.predicate] = true;
+  for (std::uint32_t t = 0; t < ctx.sensed_init.size(); ++t) {
+    result.init_completions.emplace_back();
+    for (const Atom& a : ctx.sensed_init[t])
+      if (used[a.predicate]) result.init_completions.back().push_back(toLiteral(a));
+    if (!result.init_completions.back().empty())
+      result.notes.push_back("task set " + ctx.domain.nameOf(ctx.taskSet(t).name) + ": init completed with " +
+                             std::to_string(result.init_completions.back().size()) +
+                             " sensed atoms of predicates it does not mention (the models use them)");
+    // The grounded domain's init: as declared, and the completions its models need.
+    std::vector<model::GroundLiteral>& init = grounded->task_sets[t].init;
+    init.resize(init.size() - ctx.sensed_init[t].size());
+    init.insert(init.end(), result.init_completions.back().begin(),
+                result.init_completions.back().end());
+  }
+  result.domain = grounded;
+  rememberGrounded(result, runner, options, cache);
   result.seconds = ctx.elapsed();
   ctx.report("done", result.complete ? "complete" : "incomplete");
   return result;

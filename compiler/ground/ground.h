@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/ground/evidence.h"
 #include "compiler/ground/schema.h"
 #include "compiler/ground/trial.h"
 #include "compiler/model/behavior_tree.h"
@@ -133,6 +134,11 @@ struct GroundResult {
   std::size_t trials = 0;
   double seconds = 0;
   std::vector<std::string> notes; // init discrepancies, proposer messages
+  std::vector<TrialRecord> trial_log;  // every trial, in the order they ran
+  // Per task set: atoms the grounded models need that the author's init does not mention (its
+  // predicate never appears in the task set), as the world senses them initially. Planning
+  // used them; the grounded .btg adds them to init.
+  std::vector<std::vector<model::GroundLiteral>> init_completions;
 
   double asr() const;  // tasks planned / tasks
   bool csr() const { return complete; }

@@ -47,6 +47,8 @@ GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunne
   }
   vocabulary.assign(n, false);
   for (model::PredicateId p = 0; p < n; ++p) vocabulary[p] = observable[p] && used[p];
+  declared = vocabulary;
+  sensed_init.assign(domain.task_sets.size(), {});
 
   for (Schema& s : schemasOf(domain)) {
     SchemaState state;
@@ -94,8 +96,8 @@ void GroundingContext::noteVocabulary(const TrialRecord& record) {
 std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& plans) {
   std::vector<TrialRequest> requests;
   std::vector<model::PredicateId> closed;
-  for (model::PredicateId p = 0; p < vocabulary.size(); ++p)
-    if (vocabulary[p]) closed.push_back(p);
+  for (model::PredicateId p = 0; p < declared.size(); ++p)
+    if (declared[p]) closed.push_back(p);
   for (const TrialPlan& plan : plans) {
     const SchemaState& s = schemas.at(plan.schema);
     const model::TaskSet& set = taskSet(plan.task_set);

@@ -76,6 +76,12 @@ class GroundingContext {
   std::vector<SchemaState> schemas;
   std::vector<bool> observable;  // per predicate: the runner senses it
   std::vector<bool> vocabulary;  // observable, and used by the task sets or changed by a trial
+  // Observable and mentioned by the author (task sets, written models): the predicates whose
+  // unlisted atoms a closed start makes false, and whose initial atoms the author declared.
+  std::vector<bool> declared;
+  // Per task set: initial atoms of predicates its author does not mention, as the world senses
+  // them (InReach in a task set that never speaks of reach). Planning adds them to init.
+  std::vector<std::vector<Atom>> sensed_init;
   std::deque<TrialRecord> log;
   std::vector<PoolState> pool;
   PolicySampler sampler;

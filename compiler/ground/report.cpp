@@ -173,6 +173,43 @@ std::string reportText(const GroundResult& r, const GroundOptions& options,
   return out.str();
 }
 
+std::string trialLogJsonl(const GroundResult& r) {
+  const model::Domain& d = domainOf(r);
+  std::string out;
+  for (const TrialRecord& t : r.trial_log) {
+    const model::TaskSet& set = d.task_sets.at(t.task_set);
+    const GroundedAction* action = t.schema < r.actions.size() ? &r.actions[t.schema] : nullptr;
+    json args = json::array();
+    for (model::ObjectIndex o : t.binding)
+      args.push_back(o < set.objects.size() ? d.nameOf(set.objects[o].name) : "?");
+    auto atoms = [&](const State& s) {
+      json a = json::array();
+      for (const Atom& atom : s.atoms()) a.push_back(atomText(d, set, atom));
+      return a;
+    };
+    json errors = json::object();
+    for (const auto& [name, value] : t.result.errors) errors[name] = value;
+    json line{{"trial", t.id},
+              {"action", action ? d.nameOf(action->schema.decl.name) : "?"},
+              {"args", args},
+              {"purpose", t.purpose},
+              {"policy", t.policy == model::kNone ? "" : d.nameOf(d.policies.at(t.policy).name)},
+              {"hyperparameters", t.hyperparameters},
+              {"seed", t.seed},
+              {"realized", t.result.realized},
+              {"policy_succeeded", t.result.policy_succeeded},
+              {"failure_reason", t.result.failure_reason},
+              {"errors", errors},
+              {"start", atoms(t.result.start)},
+              {"end", atoms(t.result.end)},
+              {"simulated_seconds", t.result.simulated_seconds},
+              {"wall_seconds", t.result.wall_seconds}};
+    if (!t.result.realized) line["problems"] = t.result.problems;
+    out += line.dump() + "\n";
+  }
+  return out;
+}
+
 std::string reportJson(const GroundResult& r, const GroundOptions& options,
                        const ReportOptions& report) {
   const model::Domain& d = domainOf(r);

@@ -22,6 +22,11 @@ std::string reportText(const GroundResult& result, const GroundOptions& options,
 std::string reportJson(const GroundResult& result, const GroundOptions& options,
                        const ReportOptions& report = {});
 
+// One JSON line per trial (DIR/trials.jsonl): the action and binding, the template and its
+// hyperparameters, the start literals asked for, the sensed start and end, the policy's status,
+// failure reason and errors: the execution contexts the engine learned from.
+std::string trialLogJsonl(const GroundResult& result);
+
 // Per task set: tasks planned / tasks, and whether all are (CSR).
 struct TaskSetMetrics {
   std::string name;

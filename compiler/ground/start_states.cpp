@@ -79,6 +79,8 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       Candidate c;
       c.start.task_set = p.task_set;
       c.start.binding = b;
+      // Every atom of the vocabulary that holds; the runner makes the other atoms of the
+      // declared predicates false, and leaves the rest (reach, say) to the physics.
       for (const Atom& a : p.state.atoms())
         if (a.predicate < ctx.vocabulary.size() && ctx.vocabulary[a.predicate])
           c.start.literals.push_back(toLiteral(a));

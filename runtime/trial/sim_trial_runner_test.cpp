@@ -1,0 +1,131 @@
+// Trials in the real simulation, and Blocks and Cover grounded from holes with them.
+#include "runtime/trial/sim_trial_runner.h"
+
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "compiler/ground/ground.h"
+#include "compiler/ground/report.h"
+#include "compiler/ground/testing/ground_test_util.h"
+
+namespace btgc::trial {
+namespace {
+
+using ground::State;
+using ground::TrialRequest;
+using ground::TrialResult;
+
+struct Sim {
+  std::shared_ptr<const model::Domain> domain;
+  SourceMap sources;
+  std::unique_ptr<SimTrialRunner> runner;
+
+  explicit Sim(const std::string& text) : domain(ground::testing::checkText(text)) {
+    RealFileSystem fs;
+    DiagnosticSink diags;
+    runner = SimTrialRunner::create(*domain, fs, sources, diags);
+    REQUIRE(runner);
+  }
+  model::ObjectIndex object(const std::string& name) const {
+    return *domain->task_sets[0].findObject(domain->symbols.find(name));
+  }
+  model::GroundLiteral literal(const std::string& pred, std::vector<std::string> args,
+                               bool negated = false) const {
+    model::GroundLiteral l;
+    l.predicate = *domain->findPredicate(pred);
+    for (const std::string& a : args) l.args.push_back(object(a));
+    l.negated = negated;
+    return l;
+  }
+  ground::Atom atom(const std::string& pred, std::vector<std::string> args) const {
+    return ground::toAtom(literal(pred, std::move(args)));
+  }
+  std::vector<model::PredicateId> closed() const {
+    std::vector<model::PredicateId> out;
+    for (model::PredicateId p = 0; p < domain->predicates.size(); ++p)
+      if (runner->senses(p) && domain->nameOf(domain->predicates[p].name) != "InReach")
+        out.push_back(p);
+    return out;
+  }
+};
+
+const char* kHoles = R"(
+action Pick(r: arm, x: block, s: surface) { pre: ?; add: ?; del: ?; policy: top_grasp; }
+action Stack(r: arm, x: block, s: block) { pre: ?; add: ?; del: ?; policy: place_on; }
+)";
+
+TEST_CASE("a grasp from the Blocks initial state ends with the block in the hand") {
+  Sim sim(ground::testing::blocksWith(kHoles));
+  TrialRequest r;
+  r.policy = *sim.domain->findPolicy("top_grasp");
+  r.objects = {sim.object("panda"), sim.object("b")};
+  for (const model::GroundLiteral& l : sim.domain->task_sets[0].init) r.start.push_back(l);
+  r.randomize_others = false;
+  r.closed = sim.closed();
+  r.seed = 3;
+  TrialResult t = sim.runner->run(r);
+  INFO(t.failure_reason);
+  for (const std::string& p : t.problems) INFO(p);
+  REQUIRE(t.realized);
+  CHECK(t.start.holds(sim.atom("On", {"b", "table"})));
+  CHECK(t.policy_succeeded);
+  CHECK(t.end.holds(sim.atom("Holding", {"panda", "b"})));
+  CHECK_FALSE(t.end.holds(sim.atom("On", {"b", "table"})));
+  CHECK_FALSE(t.end.holds(sim.atom("HandEmpty", {"panda"})));
+}
+
+TEST_CASE("a random scenario keeps the requested literals and varies the rest") {
+  Sim sim(ground::testing::blocksWith(kHoles));
+  std::set<std::vector<ground::Atom>> seen;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    TrialRequest r;
+    r.start = {sim.literal("Holding", {"panda", "a"}), sim.literal("Clear", {"c"})};
+    r.randomize_others = true;
+    r.seed = seed;
+    TrialResult t = sim.runner->run(r);
+    for (const std::string& p : t.problems) INFO(p);
+    REQUIRE(t.realized);
+    CHECK(t.start.holds(sim.atom("Holding", {"panda", "a"})));
+    CHECK(t.start.holds(sim.atom("Clear", {"c"})));
+    seen.insert(t.start.atoms());
+  }
+  CHECK(seen.size() >= 2);
+}
+
+TEST_CASE("the same request and seed give the same trial") {
+  Sim sim(ground::testing::blocksWith(kHoles));
+  TrialRequest r;
+  r.policy = *sim.domain->findPolicy("place_on");
+  r.objects = {sim.object("panda"), sim.object("a"), sim.object("c")};
+  r.start = {sim.literal("Holding", {"panda", "a"}), sim.literal("Clear", {"c"})};
+  r.seed = 11;
+  TrialResult one = sim.runner->run(r), two = sim.runner->run(r);
+  CHECK(one.start == two.start);
+  CHECK(one.end == two.end);
+  CHECK(one.policy_succeeded == two.policy_succeeded);
+}
+
+void groundInSimulation(const std::string& text) {
+  Sim sim(text);
+  ground::GroundOptions options;
+  options.jobs = 2;
+  ground::GroundResult result = ground::Ground(*sim.domain, *sim.runner, options);
+  INFO(ground::reportText(result, options));
+  CHECK(result.complete);
+  CHECK(result.consistent);
+}
+
+TEST_CASE("Blocks grounds from holes in the simulation") {
+  groundInSimulation(ground::testing::blocksWith(kHoles));
+}
+
+TEST_CASE("Cover grounds from holes in the simulation") {
+  groundInSimulation(ground::testing::coverWith(R"(
+action Pick(r: arm, x: block, s: surface) { pre: ?; add: ?; del: ?; policy: top_grasp; }
+action PutAt(r: arm, x: block, s: place) { pre: ?; add: ?; del: ?; policy: place_on; }
+)"));
+}
+
+}  // namespace
+}  // namespace btgc::trial
