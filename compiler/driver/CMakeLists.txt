@@ -9,10 +9,11 @@ find_package(CLI11 REQUIRED CONFIG)
 
 add_library(btgc_driver STATIC
     driver.cpp driver_context.cpp environment.cpp check_command.cpp lint_command.cpp
-    plan_command.cpp export_command.cpp)
+    plan_command.cpp export_command.cpp run_command.cpp)
 target_link_libraries(btgc_driver
     PUBLIC btgc_diagnostics btgc_base
-    PRIVATE btgc_check btgc_parse btgc_ast btgc_model btgc_plan btgc_emit btgc_bt CLI11::CLI11)
+    PRIVATE btgc_check btgc_parse btgc_ast btgc_model btgc_plan btgc_emit btgc_bt CLI11::CLI11
+            btgc_bt_xml btgc_sense btgc_sim)
 target_compile_definitions(btgc_driver PRIVATE
     BTGC_VERSION="${PROJECT_VERSION}"
     BTGC_SOURCE_STDLIB="${BTGC_SOURCE_ROOT}/stdlib")
@@ -22,7 +23,7 @@ target_link_libraries(btgc PRIVATE btgc_driver)
 # At <build>/btgc, where scripts and the Makefile look for it.
 set_target_properties(btgc PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 
-add_executable(btgc_driver_test driver_test.cpp driver_context_test.cpp)
+add_executable(btgc_driver_test driver_test.cpp driver_context_test.cpp run_command_test.cpp)
 target_link_libraries(btgc_driver_test PRIVATE btgc_driver doctest::doctest)
 target_compile_definitions(btgc_driver_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_driver_test TEST_PREFIX "driver: ")

@@ -13,6 +13,7 @@
 #include "compiler/driver/lint_command.h"
 #include "compiler/driver/export_command.h"
 #include "compiler/driver/plan_command.h"
+#include "compiler/driver/run_command.h"
 
 namespace btgc::driver {
 namespace {
@@ -205,6 +206,31 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
     addChoice(command, "--tree", options.tree,
               {{"explored", plan::TreeScope::Explored}, {"path", plan::TreeScope::Path}},
               "Tree scope (see btgc plan --help)");
+    addCompileFlags(command, options.compile);
+  }
+  {
+    auto [options, command] = registry.add<RunCommandOptions>(
+        app, "run", "Plan a task (or load its tree) and tick it against the simulated robot",
+        "  btgc run examples/blocks.btg --task easy\n"
+        "  btgc run examples/cover.btg --task hard --record hard.jsonl\n"
+        "  btgc run examples/blocks.btg --task easy --tree easy.xml --max-time 60\n",
+        RunRun);
+    command->add_option("file", options.file, ".btg file with the domain, scene and tasks")
+        ->required()
+        ->type_name("FILE");
+    command->add_option("--task", options.task, "The task to run")->required()->type_name("T");
+    command->add_option("--tasks", options.task_set,
+                        "The task set of the task, when several have one of that name")
+        ->type_name("SET");
+    command->add_option("--tree", options.tree, "Run this BehaviorTree.CPP XML tree, not a plan")
+        ->type_name("XML");
+    command->add_option("--seed", options.seed, "Seed for setting the scene up to match init");
+    command->add_option("--record", options.record, "Write a JSON-lines trace of every tick")
+        ->type_name("FILE");
+    command->add_option("--max-time", options.max_time, "Simulated seconds before giving up")
+        ->type_name("S");
+    command->add_option("--tick", options.tick_period, "Simulated seconds between ticks")
+        ->type_name("S");
     addCompileFlags(command, options.compile);
   }
 }

@@ -1,5 +1,6 @@
 #include "compiler/driver/run_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,24 +22,28 @@ namespace btgc::driver {
 
 namespace {
 
-std::string seconds(double t) {
+// "   7.10 s" for the timeline's column, "7.10 s" (width 0) in sentences.
+std::string seconds(double t, int width = 7) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%7.2f s", t);
+  std::snprintf(buffer, sizeof buffer, "%*.2f s", width, t);
   return buffer;
 }
 
-// The condition atoms a run watches: every condition of the tree and every goal literal, each
-// once, positive, in first-seen order.
-void collectAtoms(const model::BtNode& node, std::vector<model::BtNode>& atoms) {
+// The condition atoms a run watches: every condition under `node`, positive, each once, in
+// first-seen order. Returns whether `node` itself was new.
+bool collectAtoms(const model::BtNode& node, std::vector<model::BtNode>& atoms) {
+  bool added = false;
   if (node.kind == model::BtNode::Kind::Condition) {
     model::BtNode atom = node;
     atom.negated = false;
-    for (const model::BtNode& seen : atoms) {
-      if (seen.id == atom.id && seen.args == atom.args) return;
-    }
-    atoms.push_back(atom);
+    const bool seen = std::any_of(atoms.begin(), atoms.end(), [&](const model::BtNode& a) {
+      return a.id == atom.id && a.args == atom.args;
+    });
+    if (!seen) atoms.push_back(atom);
+    added = !seen;
   }
   for (const model::BtNode& child : node.children) collectAtoms(child, atoms);
+  return added;
 }
 
 // Prints what a user wants to follow: actions starting, finishing, failing and being halted, and
@@ -47,7 +52,10 @@ class Timeline final : public bt::TickObserver {
  public:
   Timeline(std::ostream& out, const sense::PredicateSensor& sensor, const sim::World& world,
            std::vector<model::BtNode> atoms)
-      : out_(out), sensor_(sensor), world_(world), atoms_(std::move(atoms)),
+      : out_(out),
+        sensor_(sensor),
+        world_(world),
+        atoms_(std::move(atoms)),
         values_(atoms_.size(), -1) {}
 
   void onTick(const bt::RunContext& run, const bt::TickRecord& record) override {
@@ -69,18 +77,31 @@ class Timeline final : public bt::TickObserver {
            << '\n';
     }
     const bt::Tree& tree = run.tree();
+    // Nodes that succeeded this tick: an action halted under one of them was stopped because
+    // the goal it works for is sensed (its ReactiveFallback succeeded), not because it failed.
+    std::vector<bool> succeeded(tree.size(), false);
+    for (const bt::StatusChange& c : *record.changes) {
+      if (c.to == bt::NodeStatus::Success) succeeded[c.node] = true;
+    }
     for (const bt::StatusChange& c : *record.changes) {
       if (tree.kind(c.node) != model::BtNode::Kind::Action) continue;
       const std::string& label = tree.label(c.node);
       if (c.from == bt::NodeStatus::Idle && c.to == bt::NodeStatus::Running) {
-        out_ << seconds(record.time) << "  start   " << label << policyOf(tree.data(c.node)) << '\n';
+        out_ << seconds(record.time) << "  start   " << label << policyOf(tree.data(c.node))
+             << '\n';
       } else if (c.to == bt::NodeStatus::Success) {
         out_ << seconds(record.time) << "  done    " << label << '\n';
       } else if (c.to == bt::NodeStatus::Failure) {
         out_ << seconds(record.time) << "  failed  " << label
              << (c.reason.empty() ? "" : ": " + c.reason) << '\n';
       } else if (c.from == bt::NodeStatus::Running && c.to == bt::NodeStatus::Idle) {
-        out_ << seconds(record.time) << "  halted  " << label << '\n';
+        bool goal_reached = false;
+        for (bt::NodeIndex n = tree.parent(c.node); n != model::kNone; n = tree.parent(n)) {
+          goal_reached = goal_reached || succeeded[n];
+        }
+        out_ << seconds(record.time) << (goal_reached ? "  done    " : "  halted  ") << label
+             << (goal_reached ? " (its goal is sensed; the rest of the policy is skipped)" : "")
+             << '\n';
       }
     }
   }
@@ -186,8 +207,8 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
   const model::Task& task = set.tasks[ref->task];
   if (set.scene == model::kNone) {
     stop(ExitCode::Ok);
-    return context.usageError("run", "task set '" + domain.nameOf(set.name) +
-                                         "' has no scene to run in");
+    return context.usageError("run",
+                              "task set '" + domain.nameOf(set.name) + "' has no scene to run in");
   }
   const model::Scene& scene = domain.scenes[set.scene];
 
@@ -220,7 +241,8 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
       return static_cast<int>(ExitCode::GroundingIncomplete);
     }
     tree = result.tree;
-    origin = "planned, " + std::to_string(result.plan.size()) + " actions";
+    const std::size_t n = result.plan.size();
+    origin = "planned, " + std::to_string(n) + (n == 1 ? " action" : " actions");
   }
 
   // ---- the world, and what the run senses
@@ -229,17 +251,22 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
       diags.hasErrors() ? nullptr : sim::World::build(domain, scene, robots, diags);
   if (!world) return stop(ExitCode::InputErrors);
   sense::PredicateSensor sensor(domain, set);
+  // Every goal literal and tree condition must be sensable; each atom is diagnosed once, at the
+  // goal that names it when there is one.
   std::vector<model::BtNode> atoms;
+  std::vector<Span> spans;
   for (const model::GroundLiteral& goal : task.goal) {
     model::BtNode atom;
     atom.kind = model::BtNode::Kind::Condition;
     atom.id = goal.predicate;
     atom.args = goal.args;
-    if (sensor.diagnose(goal.predicate, goal.args, goal.span, diags)) continue;
-    collectAtoms(atom, atoms);
+    if (collectAtoms(atom, atoms)) spans.push_back(goal.span);
   }
   collectAtoms(tree->root, atoms);
-  for (const model::BtNode& atom : atoms) sensor.diagnose(atom.id, atom.args, {}, diags);
+  spans.resize(atoms.size());
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    sensor.diagnose(atoms[i].id, atoms[i].args, spans[i], diags);
+  }
   if (diags.hasErrors()) return stop(ExitCode::InputErrors);
   reporter.add(sources, diags, options.file);  // warnings, if any
   diags = DiagnosticSink();
@@ -248,7 +275,7 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
   std::ostream& out = context.out;
   out << "run " << domain.nameOf(set.name) << "." << options.task << " in scene "
       << domain.nameOf(scene.name) << ": tree " << origin << ", " << executable.size()
-      << " nodes; seed " << options.seed << "\n";
+      << (executable.size() == 1 ? " node" : " nodes") << "; seed " << options.seed << "\n";
 
   // The scene is the physical truth, init the symbolic claim: when they disagree the scene is
   // set up to match init (seeded), so the run starts where the plan assumes.
@@ -287,13 +314,16 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
   std::string unmet;
   for (const model::GroundLiteral& goal : task.goal) {
     std::optional<bool> value = sensor.holds(*world, goal.predicate, goal.args);
-    if (!value || *value == goal.negated) unmet += (unmet.empty() ? "" : ", ") + domain.toString(goal, set);
+    if (!value || *value == goal.negated)
+      unmet += (unmet.empty() ? "" : ", ") + domain.toString(goal, set);
   }
   const bool success = result.status == bt::NodeStatus::Success && unmet.empty();
-  out << (success ? "SUCCESS" : "FAILURE") << " after " << seconds(result.time).substr(1)
-      << " of simulated time (" << result.ticks << " ticks)";
-  if (result.timed_out) out << ": the time limit of " << options.max_time << " s passed";
-  else if (result.status == bt::NodeStatus::Failure) out << ": the tree failed";
+  out << (success ? "SUCCESS" : "FAILURE") << " after " << seconds(result.time, 0)
+      << " of simulated time (" << result.ticks << (result.ticks == 1 ? " tick)" : " ticks)");
+  if (result.timed_out)
+    out << ": the time limit of " << options.max_time << " s passed";
+  else if (result.status == bt::NodeStatus::Failure)
+    out << ": the tree failed";
   if (!unmet.empty()) out << "; goal not reached: " << unmet;
   out << '\n';
   for (const std::string& label : backend.unsensed()) {

@@ -12,10 +12,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "compiler/model/behavior_tree.h"
 
@@ -48,7 +47,7 @@ class Backend {
   virtual double time() const = 0;
   virtual void advance(double dt) = 0;
   // Extra fields for a trace line (joint values, object poses, the symbolic state...).
-  virtual void addTraceFields(nlohmann::json& line) const {}
+  virtual void addTraceFields(nlohmann::ordered_json& line) const {}
 };
 
 using NodeIndex = std::uint32_t;  // preorder index of a node in its Tree; the root is 0
@@ -81,7 +80,8 @@ class Tree {
   const model::BtNode& data(NodeIndex index) const;
 
  private:
-  std::unique_ptr<model::BtNode> data_;  // owned copy, on the heap so nodes' references survive moves
+  // An owned copy, on the heap so that the nodes' references into it survive moves.
+  std::unique_ptr<model::BtNode> data_;
   std::vector<std::unique_ptr<TreeNode>> nodes_;
   std::vector<NodeIndex> parents_;
   std::vector<std::string> labels_;
@@ -124,8 +124,8 @@ class RunContext {
  private:
   struct NodeState {
     NodeStatus status = NodeStatus::Idle;
-    std::uint32_t cursor = 0;            // Sequence/Fallback: current child; reactive: running child
-    std::unique_ptr<ActionRun> action;   // Action: the running execution
+    std::uint32_t cursor = 0;           // Sequence/Fallback: current child; reactive: running child
+    std::unique_ptr<ActionRun> action;  // Action: the running execution
   };
   const Tree& tree_;
   Backend& backend_;
@@ -136,8 +136,8 @@ class RunContext {
 // ---- the tick loop
 
 struct TickRecord {
-  std::size_t tick = 0;   // 1-based
-  double time = 0;        // backend time at which the tick happened
+  std::size_t tick = 0;  // 1-based
+  double time = 0;       // backend time at which the tick happened
   NodeStatus root = NodeStatus::Idle;
   const std::vector<StatusChange>* changes = nullptr;
 };

@@ -49,8 +49,8 @@ class ControlNode : public TreeNode {
   const std::vector<const TreeNode*>& children() const { return children_; }
 
  protected:
-  void halt(RunContext& run) const override;        // resets the cursor and all children
-  void resetChildren(RunContext& run) const;         // halts running children, all to IDLE
+  void halt(RunContext& run) const override;  // resets the cursor and all children
+  void resetChildren(RunContext& run) const;  // halts running children, all to IDLE
   void haltChild(RunContext& run, std::size_t i) const;
 
  private:
@@ -60,6 +60,7 @@ class ControlNode : public TreeNode {
 class SequenceNode final : public ControlNode {
  public:
   using ControlNode::ControlNode;
+
  private:
   NodeStatus tick(RunContext& run) const override;
 };
@@ -67,6 +68,7 @@ class SequenceNode final : public ControlNode {
 class FallbackNode final : public ControlNode {
  public:
   using ControlNode::ControlNode;
+
  private:
   NodeStatus tick(RunContext& run) const override;
 };
@@ -77,6 +79,7 @@ class ReactiveNode final : public ControlNode {
   // `stop_on` = FAILURE for a ReactiveSequence, SUCCESS for a ReactiveFallback.
   ReactiveNode(NodeIndex index, const model::BtNode& data, NodeStatus stop_on)
       : ControlNode(index, data), stop_on_(stop_on) {}
+
  private:
   NodeStatus tick(RunContext& run) const override;
   NodeStatus stop_on_;
@@ -85,8 +88,10 @@ class ReactiveNode final : public ControlNode {
 class ConditionNode final : public TreeNode {
  public:
   using TreeNode::TreeNode;
+
  protected:
   void halt(RunContext&) const override {}
+
  private:
   NodeStatus tick(RunContext& run) const override;
 };
@@ -94,8 +99,10 @@ class ConditionNode final : public TreeNode {
 class ActionNode final : public TreeNode {
  public:
   using TreeNode::TreeNode;
+
  protected:
   void halt(RunContext& run) const override;
+
  private:
   NodeStatus tick(RunContext& run) const override;
 };

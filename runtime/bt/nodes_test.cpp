@@ -14,7 +14,7 @@ namespace {
 using namespace testing;
 
 enum : std::uint32_t { kGoal = 0, kPre = 1, kSafe = 2 };  // predicates
-enum : std::uint32_t { kWork = 0, kFix = 1 };              // actions
+enum : std::uint32_t { kWork = 0, kFix = 1 };             // actions
 
 const NamedDomain& names() {
   static const NamedDomain d({"Goal", "Pre", "Safe"}, {"Work", "Fix"});
@@ -124,8 +124,7 @@ TEST_CASE("a failing action fails its Sequence, which restarts from the first ch
   CHECK(compactChanges(tree, context.lastChanges()) ==
         "Sequence#0:RUNNING Work():SUCCESS Fix():RUNNING");
   CHECK(context.tickOnce() == NodeStatus::Failure);
-  CHECK(compactChanges(tree, context.lastChanges()) ==
-        "Fix():FAILURE Sequence#0:FAILURE");
+  CHECK(compactChanges(tree, context.lastChanges()) == "Fix():FAILURE Sequence#0:FAILURE");
   CHECK(context.lastChanges()[0].reason == "scripted failure");
   // Every node is IDLE again, and the next tick starts from Work.
   for (NodeIndex i = 0; i < tree.size(); ++i) CHECK(context.status(i) == NodeStatus::Idle);

@@ -4,6 +4,8 @@
 
 namespace btgc::bt {
 
+using Json = nlohmann::ordered_json;  // fields in the documented order
+
 // ---------- AtomTable, SymbolicState
 
 std::size_t AtomTable::Hash::operator()(const GroundAtom& atom) const {
@@ -93,9 +95,8 @@ class SymbolicActionRun final : public ActionRun {
     return NodeStatus::Failure;
   }
   void record(ActionEvent::Kind kind) {
-    backend_.events_.push_back(ActionEvent{kind, backend_.tick_,
-                                           model_ ? *model_ : std::size_t(-1), leaf_.id,
-                                           leaf_.args});
+    backend_.events_.push_back(ActionEvent{kind, backend_.tick_, model_ ? *model_ : std::size_t(-1),
+                                           leaf_.id, leaf_.args});
   }
 
   SymbolicBackend& backend_;
@@ -169,8 +170,8 @@ std::string SymbolicBackend::atomName(AtomId atom) const {
   return leafLabel(leaf, model_.names);
 }
 
-void SymbolicBackend::addTraceFields(nlohmann::json& line) const {
-  nlohmann::json atoms = nlohmann::json::array();
+void SymbolicBackend::addTraceFields(Json& line) const {
+  Json atoms = Json::array();
   for (AtomId atom : state_.atoms()) atoms.push_back(atomName(atom));
   line["state"] = std::move(atoms);
 }

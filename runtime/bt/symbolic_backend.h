@@ -25,9 +25,7 @@ using AtomId = std::uint32_t;
 struct GroundAtom {
   model::PredicateId predicate = model::kNone;
   std::vector<model::ObjectIndex> args;
-  bool operator==(const GroundAtom& o) const {
-    return predicate == o.predicate && args == o.args;
-  }
+  bool operator==(const GroundAtom& o) const { return predicate == o.predicate && args == o.args; }
 };
 
 // Interns ground atoms; ids are assigned in insertion order (0, 1, 2...), so a planner that
@@ -55,7 +53,7 @@ struct GroundActionModel {
   std::vector<AtomId> pre;         // must hold at start
   std::vector<AtomId> pre_absent;  // must not hold at start (negative preconditions)
   std::vector<AtomId> add;
-  std::vector<AtomId> del;         // applied before add, as in STRIPS
+  std::vector<AtomId> del;  // applied before add, as in STRIPS
 };
 
 struct SymbolicModel {
@@ -69,7 +67,9 @@ struct SymbolicModel {
 class SymbolicState {
  public:
   SymbolicState() = default;
-  explicit SymbolicState(const std::vector<AtomId>& atoms) { for (AtomId a : atoms) set(a, true); }
+  explicit SymbolicState(const std::vector<AtomId>& atoms) {
+    for (AtomId a : atoms) set(a, true);
+  }
   bool has(AtomId atom) const { return atom < bits_.size() && bits_[atom]; }
   void set(AtomId atom, bool value);
   std::vector<AtomId> atoms() const;  // ascending
@@ -100,8 +100,8 @@ struct SymbolicOptions {
 // What happened to an action execution, in order (the symbolic "plan" that was executed).
 struct ActionEvent {
   enum class Kind : std::uint8_t { Started, Succeeded, Failed, Halted } kind = Kind::Started;
-  std::size_t tick = 0;       // 1-based tick during which it happened
-  std::size_t model = 0;      // index into SymbolicModel::actions; npos when there is none
+  std::size_t tick = 0;   // 1-based tick during which it happened
+  std::size_t model = 0;  // index into SymbolicModel::actions; npos when there is none
   model::ActionId action = model::kNone;
   std::vector<model::ObjectIndex> args;
 };
@@ -116,7 +116,7 @@ class SymbolicBackend final : public Backend {
   std::unique_ptr<ActionRun> startAction(const model::BtNode& action) override;
   double time() const override { return time_; }
   void advance(double dt) override;
-  void addTraceFields(nlohmann::json& line) const override;  // "state": ["On(a, b)", ...]
+  void addTraceFields(nlohmann::ordered_json& line) const override;  // "state": ["On(a, b)", ...]
 
   const SymbolicState& state() const { return state_; }
   SymbolicState& mutableState() { return state_; }  // for tests that disturb by hand

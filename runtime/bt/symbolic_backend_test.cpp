@@ -16,8 +16,8 @@ enum : model::ObjectIndex { panda, a, b, table };        // objects
 
 // One-block Blocks: put a on b. The tree is what BT expansion builds for On(a, b).
 struct Blocks {
-  NamedDomain names{{"On", "Clear", "HandEmpty", "Holding"}, {"Pick", "Stack"},
-                    {"panda", "a", "b", "table"}};
+  NamedDomain names{
+      {"On", "Clear", "HandEmpty", "Holding"}, {"Pick", "Stack"}, {"panda", "a", "b", "table"}};
   SymbolicModel model;
 
   AtomId at(std::uint32_t predicate, std::vector<model::ObjectIndex> args) {
@@ -26,14 +26,19 @@ struct Blocks {
 
   Blocks() {
     model.names = names.names();
-    model.actions.push_back(GroundActionModel{
-        Pick, {panda, a, table},
-        {at(HandEmpty, {panda}), at(On, {a, table}), at(Clear, {a})}, {},
-        {at(Holding, {panda, a})}, {at(HandEmpty, {panda}), at(On, {a, table})}});
-    model.actions.push_back(GroundActionModel{
-        Stack, {panda, a, b},
-        {at(Holding, {panda, a}), at(Clear, {b})}, {},
-        {at(On, {a, b}), at(HandEmpty, {panda})}, {at(Holding, {panda, a}), at(Clear, {b})}});
+    model.actions.push_back(
+        GroundActionModel{Pick,
+                          {panda, a, table},
+                          {at(HandEmpty, {panda}), at(On, {a, table}), at(Clear, {a})},
+                          {},
+                          {at(Holding, {panda, a})},
+                          {at(HandEmpty, {panda}), at(On, {a, table})}});
+    model.actions.push_back(GroundActionModel{Stack,
+                                              {panda, a, b},
+                                              {at(Holding, {panda, a}), at(Clear, {b})},
+                                              {},
+                                              {at(On, {a, b}), at(HandEmpty, {panda})},
+                                              {at(Holding, {panda, a}), at(Clear, {b})}});
   }
 
   SymbolicState init() {
@@ -42,11 +47,11 @@ struct Blocks {
   }
 
   model::BtNode tree() const {
-    return rfb({cond(On, {a, b}),
-                rseq({rfb({cond(Holding, {panda, a}),
-                           rseq({cond(HandEmpty, {panda}), cond(On, {a, table}), cond(Clear, {a}),
-                                 act(Pick, {panda, a, table})})}),
-                      cond(Clear, {b}), act(Stack, {panda, a, b})})});
+    return rfb(
+        {cond(On, {a, b}), rseq({rfb({cond(Holding, {panda, a}),
+                                      rseq({cond(HandEmpty, {panda}), cond(On, {a, table}),
+                                            cond(Clear, {a}), act(Pick, {panda, a, table})})}),
+                                 cond(Clear, {b}), act(Stack, {panda, a, b})})});
   }
 
   std::vector<std::string> events(const SymbolicBackend& backend) const {
@@ -66,9 +71,10 @@ TEST_CASE("symbolic execution of a planned tree applies each action's add and de
   const RunResult result = run(Tree(w.tree(), w.model.names), backend);
   CHECK(result.status == NodeStatus::Success);
   CHECK(result.ticks == 3);
-  CHECK(w.events(backend) == std::vector<std::string>{
-                                 "t1 start Pick(panda, a, table)", "t2 success Pick(panda, a, table)",
-                                 "t2 start Stack(panda, a, b)", "t3 success Stack(panda, a, b)"});
+  CHECK(w.events(backend) == std::vector<std::string>{"t1 start Pick(panda, a, table)",
+                                                      "t2 success Pick(panda, a, table)",
+                                                      "t2 start Stack(panda, a, b)",
+                                                      "t3 success Stack(panda, a, b)"});
   CHECK(backend.state() == SymbolicState({w.at(HandEmpty, {panda}), w.at(On, {b, table}),
                                           w.at(Clear, {a}), w.at(On, {a, b})}));
 }

@@ -19,8 +19,12 @@ inline model::BtNode control(Kind kind, std::vector<model::BtNode> children) {
   node.children = std::move(children);
   return node;
 }
-inline model::BtNode seq(std::vector<model::BtNode> c) { return control(Kind::Sequence, std::move(c)); }
-inline model::BtNode fb(std::vector<model::BtNode> c) { return control(Kind::Fallback, std::move(c)); }
+inline model::BtNode seq(std::vector<model::BtNode> c) {
+  return control(Kind::Sequence, std::move(c));
+}
+inline model::BtNode fb(std::vector<model::BtNode> c) {
+  return control(Kind::Fallback, std::move(c));
+}
 inline model::BtNode rseq(std::vector<model::BtNode> c) {
   return control(Kind::ReactiveSequence, std::move(c));
 }

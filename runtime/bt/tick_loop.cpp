@@ -24,8 +24,8 @@ RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
       context.haltTree();  // stops running policies; the halts join this tick's changes
     }
     if (observer) {
-      observer->onTick(context, TickRecord{result.ticks, result.time, result.status,
-                                           &context.lastChanges()});
+      observer->onTick(
+          context, TickRecord{result.ticks, result.time, result.status, &context.lastChanges()});
     }
     if (!running || result.timed_out) break;
     backend.advance(options.tick_period);

@@ -10,7 +10,8 @@ namespace {
 
 using namespace testing;
 
-TEST_CASE("the tick loop ticks at the fixed period of the backend's clock until the root completes") {
+TEST_CASE(
+    "the tick loop ticks at the fixed period of the backend's clock until the root completes") {
   ScriptedBackend b;
   b.actions[0] = {3, NodeStatus::Success};
   Tree tree(seq({act(0)}));

@@ -1,10 +1,11 @@
 #include "runtime/bt/trace.h"
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 
-#include <nlohmann/json.hpp>
-
 namespace btgc::bt {
+
+using Json = nlohmann::ordered_json;  // fields in the documented order
 
 namespace {
 
@@ -14,12 +15,18 @@ bool isControl(model::BtNode::Kind kind) {
 
 const char* kindName(model::BtNode::Kind kind) {
   switch (kind) {
-    case model::BtNode::Kind::Sequence: return "Sequence";
-    case model::BtNode::Kind::Fallback: return "Fallback";
-    case model::BtNode::Kind::ReactiveSequence: return "ReactiveSequence";
-    case model::BtNode::Kind::ReactiveFallback: return "ReactiveFallback";
-    case model::BtNode::Kind::Condition: return "Condition";
-    case model::BtNode::Kind::Action: return "Action";
+    case model::BtNode::Kind::Sequence:
+      return "Sequence";
+    case model::BtNode::Kind::Fallback:
+      return "Fallback";
+    case model::BtNode::Kind::ReactiveSequence:
+      return "ReactiveSequence";
+    case model::BtNode::Kind::ReactiveFallback:
+      return "ReactiveFallback";
+    case model::BtNode::Kind::Condition:
+      return "Condition";
+    case model::BtNode::Kind::Action:
+      return "Action";
   }
   return "?";
 }
@@ -29,27 +36,25 @@ const char* kindName(model::BtNode::Kind kind) {
 void TraceRecorder::onTick(const RunContext& run, const TickRecord& record) {
   const Tree& tree = run.tree();
   if (!wrote_header_) {
-    nlohmann::json nodes = nlohmann::json::array();
+    Json nodes = Json::array();
     for (NodeIndex i = 0; i < tree.size(); ++i) {
-      nlohmann::json node{{"id", i}, {"kind", kindName(tree.kind(i))}, {"label", tree.label(i)}};
-      node["parent"] = tree.parent(i) == model::kNone ? nlohmann::json(nullptr)
-                                                       : nlohmann::json(tree.parent(i));
+      Json node{{"id", i}, {"kind", kindName(tree.kind(i))}, {"label", tree.label(i)}};
+      node["parent"] = tree.parent(i) == model::kNone ? Json(nullptr) : Json(tree.parent(i));
       nodes.push_back(std::move(node));
     }
-    out_ << nlohmann::json{{"trace", "btgc"}, {"version", 1}, {"nodes", std::move(nodes)}}.dump()
-         << '\n';
+    out_ << Json{{"trace", "btgc"}, {"version", 1}, {"nodes", std::move(nodes)}}.dump() << '\n';
     wrote_header_ = true;
   }
-  nlohmann::json changes = nlohmann::json::array();
+  Json changes = Json::array();
   for (const StatusChange& change : *record.changes) {
-    nlohmann::json entry{change.node, statusName(change.from), statusName(change.to)};
+    Json entry{change.node, statusName(change.from), statusName(change.to)};
     if (!change.reason.empty()) entry.push_back(change.reason);
     changes.push_back(std::move(entry));
   }
-  nlohmann::json line{{"tick", record.tick},
-                      {"time", record.time},
-                      {"root", statusName(record.root)},
-                      {"changes", std::move(changes)}};
+  Json line{{"tick", record.tick},
+            {"time", record.time},
+            {"root", statusName(record.root)},
+            {"changes", std::move(changes)}};
   run.backend().addTraceFields(line);
   out_ << line.dump() << '\n';
 }

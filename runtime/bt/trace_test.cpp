@@ -2,14 +2,15 @@
 
 #include <doctest/doctest.h>
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "runtime/bt/symbolic_backend.h"
 #include "runtime/bt/test_support.h"
 
 namespace btgc::bt {
+
+using Json = nlohmann::ordered_json;  // fields in the documented order
 namespace {
 
 using namespace testing;
@@ -30,9 +31,12 @@ TEST_CASE("the trace is JSON lines: a tree header, then time, transitions and ba
 
   std::istringstream in(out.str());
   std::string line;
-  std::vector<nlohmann::json> lines;
-  while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+  std::vector<Json> lines;
+  while (std::getline(in, line)) lines.push_back(Json::parse(line));
   REQUIRE(lines.size() == 3);
+  // Fields in the documented order, so that a trace reads like its format description.
+  CHECK(out.str().rfind("{\"trace\":\"btgc\",\"version\":1,\"nodes\":", 0) == 0);
+  CHECK(lines[1].begin().key() == "tick");
   CHECK(lines[0]["trace"] == "btgc");
   CHECK(lines[0]["nodes"].size() == 3);
   CHECK(lines[0]["nodes"][2]["label"] == "Work(x)");
@@ -41,11 +45,11 @@ TEST_CASE("the trace is JSON lines: a tree header, then time, transitions and ba
   CHECK(lines[1]["tick"] == 1);
   CHECK(lines[1]["time"] == 0.0);
   CHECK(lines[1]["root"] == "RUNNING");
-  CHECK(lines[1]["changes"][2] == nlohmann::json::array({2, "IDLE", "RUNNING"}));
+  CHECK(lines[1]["changes"][2] == Json::array({2, "IDLE", "RUNNING"}));
   CHECK(lines[1]["state"].empty());
   CHECK(lines[2]["time"] == 0.5);
   CHECK(lines[2]["root"] == "SUCCESS");
-  CHECK(lines[2]["state"] == nlohmann::json::array({"Done(x)"}));
+  CHECK(lines[2]["state"] == Json::array({"Done(x)"}));
 }
 
 TEST_CASE("compact changes hide resets and name halts") {

@@ -9,10 +9,14 @@ namespace btgc::bt {
 
 const char* statusName(NodeStatus status) {
   switch (status) {
-    case NodeStatus::Idle: return "IDLE";
-    case NodeStatus::Running: return "RUNNING";
-    case NodeStatus::Success: return "SUCCESS";
-    case NodeStatus::Failure: return "FAILURE";
+    case NodeStatus::Idle:
+      return "IDLE";
+    case NodeStatus::Running:
+      return "RUNNING";
+    case NodeStatus::Success:
+      return "SUCCESS";
+    case NodeStatus::Failure:
+      return "FAILURE";
   }
   return "?";
 }
@@ -21,12 +25,18 @@ namespace {
 
 const char* controlName(model::BtNode::Kind kind) {
   switch (kind) {
-    case model::BtNode::Kind::Sequence: return "Sequence";
-    case model::BtNode::Kind::Fallback: return "Fallback";
-    case model::BtNode::Kind::ReactiveSequence: return "ReactiveSequence";
-    case model::BtNode::Kind::ReactiveFallback: return "ReactiveFallback";
-    case model::BtNode::Kind::Condition: return "Condition";
-    case model::BtNode::Kind::Action: return "Action";
+    case model::BtNode::Kind::Sequence:
+      return "Sequence";
+    case model::BtNode::Kind::Fallback:
+      return "Fallback";
+    case model::BtNode::Kind::ReactiveSequence:
+      return "ReactiveSequence";
+    case model::BtNode::Kind::ReactiveFallback:
+      return "ReactiveFallback";
+    case model::BtNode::Kind::Condition:
+      return "Condition";
+    case model::BtNode::Kind::Action:
+      return "Action";
   }
   return "?";
 }
@@ -76,16 +86,24 @@ struct TreeBuilder {
     using Kind = model::BtNode::Kind;
     std::unique_ptr<TreeNode> node;
     switch (data.kind) {
-      case Kind::Sequence: node = std::make_unique<SequenceNode>(index, data); break;
-      case Kind::Fallback: node = std::make_unique<FallbackNode>(index, data); break;
+      case Kind::Sequence:
+        node = std::make_unique<SequenceNode>(index, data);
+        break;
+      case Kind::Fallback:
+        node = std::make_unique<FallbackNode>(index, data);
+        break;
       case Kind::ReactiveSequence:
         node = std::make_unique<ReactiveNode>(index, data, NodeStatus::Failure);
         break;
       case Kind::ReactiveFallback:
         node = std::make_unique<ReactiveNode>(index, data, NodeStatus::Success);
         break;
-      case Kind::Condition: node = std::make_unique<ConditionNode>(index, data); break;
-      case Kind::Action: node = std::make_unique<ActionNode>(index, data); break;
+      case Kind::Condition:
+        node = std::make_unique<ConditionNode>(index, data);
+        break;
+      case Kind::Action:
+        node = std::make_unique<ActionNode>(index, data);
+        break;
     }
     if (isLeaf(data.kind) && !data.children.empty()) {
       throw std::invalid_argument(std::string("a ") + controlName(data.kind) +

@@ -38,7 +38,8 @@ struct Reader {
       model::BtNode control;
       control.kind = kind;
       for (const auto& child : e.children) {
-        if (std::optional<model::BtNode> c = node(*child)) control.children.push_back(std::move(*c));
+        if (std::optional<model::BtNode> c = node(*child))
+          control.children.push_back(std::move(*c));
       }
       return control;
     }
@@ -111,8 +112,19 @@ struct Reader {
       std::optional<model::ObjectIndex> object = set.findObject(domain.symbols.find(attr.value));
       if (!object) {
         error(DiagnosticKind::TreeNodeArgument, spanOf(attr),
-              {id, "'" + attr.value + "' is not an object of task set '" +
-                       domain.nameOf(set.name) + "'"});
+              {id, "'" + attr.value + "' is not an object of task set '" + domain.nameOf(set.name) +
+                       "'"});
+        ok = false;
+        continue;
+      }
+      const model::TypeId type = set.objects[*object].type;
+      const model::TypeId wanted = param->type.object_type;
+      if (type < domain.types.size() && wanted < domain.types.size() &&
+          !domain.isSubtype(type, wanted)) {
+        error(DiagnosticKind::TreeNodeArgument, spanOf(attr),
+              {id, "port '" + attr.name + "' takes type '" +
+                       domain.nameOf(domain.types[wanted].name) + "', and '" + attr.value +
+                       "' is of type '" + domain.nameOf(domain.types[type].name) + "'"});
         ok = false;
         continue;
       }
@@ -132,16 +144,15 @@ struct Reader {
 }  // namespace
 
 std::optional<model::BehaviorTree> readTreeXml(FileId file, const SourceMap& sources,
-                                               const model::Domain& domain,
-                                               std::uint32_t task_set, std::uint32_t task,
-                                               DiagnosticSink& diags) {
+                                               const model::Domain& domain, std::uint32_t task_set,
+                                               std::uint32_t task, DiagnosticSink& diags) {
   const SourceFile& source = sources.file(file);
   const model::TaskSet& set = domain.task_sets.at(task_set);
   const std::string task_name = domain.nameOf(set.tasks.at(task).name);
   sim::xml::ScanResult scanned = sim::xml::scan(source.text());
   if (scanned.error) {
-    diags.report(DiagnosticKind::TreeFileMalformed, Span{file, scanned.error->offset,
-                                                         scanned.error->offset},
+    diags.report(DiagnosticKind::TreeFileMalformed,
+                 Span{file, scanned.error->offset, scanned.error->offset},
                  {source.path(), scanned.error->message});
     return std::nullopt;
   }
@@ -162,8 +173,9 @@ std::optional<model::BehaviorTree> readTreeXml(FileId file, const SourceMap& sou
   }
   if (!chosen && trees.size() == 1) chosen = trees[0];
   if (!chosen || chosen->children.size() != 1) {
-    diags.report(DiagnosticKind::TreeNotFound, Span{file, root.begin, root.end},
-                 {source.path(), task_name})
+    diags
+        .report(DiagnosticKind::TreeNotFound, Span{file, root.begin, root.end},
+                {source.path(), task_name})
         .hint = chosen ? "a <BehaviorTree> holds exactly one root node"
                        : "add <BehaviorTree ID=\"" + task_name + "\"> or main_tree_to_execute";
     return std::nullopt;

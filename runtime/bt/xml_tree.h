@@ -22,8 +22,7 @@ namespace btgc::bt {
 // The tree to run from `file` (already in `sources`): the <BehaviorTree> whose ID is `task_name`,
 // else the main tree, else the only one. nullopt after reporting at least one error.
 std::optional<model::BehaviorTree> readTreeXml(FileId file, const SourceMap& sources,
-                                               const model::Domain& domain,
-                                               std::uint32_t task_set, std::uint32_t task,
-                                               DiagnosticSink& diags);
+                                               const model::Domain& domain, std::uint32_t task_set,
+                                               std::uint32_t task, DiagnosticSink& diags);
 
 }  // namespace btgc::bt

@@ -16,6 +16,9 @@ struct XmlDomain {
     return p;
   }
   XmlDomain() {
+    model::Type object;  // types[0] is `object`, the type of everything here
+    object.name = domain.symbols.intern("object");
+    domain.types = {object};
     model::Predicate on;
     on.name = domain.symbols.intern("On");
     on.params = {param("x"), param("s")};
@@ -101,7 +104,9 @@ TEST_CASE("bad tree files are diagnostics with locations, never crashes") {
     CHECK(r.diags.diagnostics().at(0).span.begin == 40);
   }
   {
-    Read r(d, R"(<root><BehaviorTree ID="easy"><On x="zz" s="table" colour="red"/></BehaviorTree></root>)");
+    Read r(
+        d,
+        R"(<root><BehaviorTree ID="easy"><On x="zz" s="table" colour="red"/></BehaviorTree></root>)");
     REQUIRE(r.diags.diagnostics().size() == 2);
     CHECK(r.firstError() == "<On>: 'zz' is not an object of task set 'Blocks'");
     CHECK(r.diags.diagnostics()[1].message == "<On>: has no port 'colour'");
@@ -111,11 +116,15 @@ TEST_CASE("bad tree files are diagnostics with locations, never crashes") {
     CHECK(r.firstError() == "<Pick>: port 'x' is missing");
   }
   {
-    Read r(d, R"(<root><BehaviorTree ID="hard"><Sequence/></BehaviorTree><BehaviorTree ID="x"><Sequence/></BehaviorTree></root>)");
+    Read r(
+        d,
+        R"(<root><BehaviorTree ID="hard"><Sequence/></BehaviorTree><BehaviorTree ID="x"><Sequence/></BehaviorTree></root>)");
     CHECK(r.diags.diagnostics().at(0).kind == DiagnosticKind::TreeNotFound);
   }
   {
-    Read r(d, R"(<root><BehaviorTree ID="easy"><Inverter><Pick r="panda" x="a" s="a"/></Inverter></BehaviorTree></root>)");
+    Read r(
+        d,
+        R"(<root><BehaviorTree ID="easy"><Inverter><Pick r="panda" x="a" s="a"/></Inverter></BehaviorTree></root>)");
     CHECK(r.firstError() == "<Inverter>: can only negate a condition");
   }
 }

@@ -9,11 +9,16 @@ Eigen::Vector3d halfExtents(const model::Shape& shape) {
   using Kind = model::Shape::Kind;
   const model::Vec3& s = shape.size;
   switch (shape.kind) {
-    case Kind::Box: return {s[0] / 2, s[1] / 2, s[2] / 2};
-    case Kind::Cylinder: return {s[0], s[0], s[1] / 2};
-    case Kind::Sphere: return {s[0], s[0], s[0]};
-    case Kind::Region: return {s[0] / 2, s[1] / 2, 0};
-    case Kind::Urdf: return Eigen::Vector3d::Zero();
+    case Kind::Box:
+      return {s[0] / 2, s[1] / 2, s[2] / 2};
+    case Kind::Cylinder:
+      return {s[0], s[0], s[1] / 2};
+    case Kind::Sphere:
+      return {s[0], s[0], s[0]};
+    case Kind::Region:
+      return {s[0] / 2, s[1] / 2, 0};
+    case Kind::Urdf:
+      return Eigen::Vector3d::Zero();
   }
   return Eigen::Vector3d::Zero();
 }
@@ -47,8 +52,7 @@ bool overFootprint(const sim::World& world, sim::BodyIndex s, const Eigen::Vecto
   }
 }
 
-bool overlapsFootprint(const sim::World& world, sim::BodyIndex x, sim::BodyIndex s,
-                       double inset) {
+bool overlapsFootprint(const sim::World& world, sim::BodyIndex x, sim::BodyIndex s, double inset) {
   // x's extent expressed in s's frame (about its z axis only: supports are upright).
   const Eigen::Isometry3d s_pose = world.pose(s);
   const Eigen::Matrix3d r_sx = s_pose.linear().transpose() * world.pose(x).linear();

@@ -2,20 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "runtime/arm/policy_runner.h"
 
 namespace btgc::sense {
 
+using Json = nlohmann::ordered_json;  // fields in the documented order
+
 namespace {
 
 bt::NodeStatus toNodeStatus(arm::StepStatus status) {
   switch (status) {
-    case arm::StepStatus::Running: return bt::NodeStatus::Running;
-    case arm::StepStatus::Success: return bt::NodeStatus::Success;
-    case arm::StepStatus::Failure: return bt::NodeStatus::Failure;
+    case arm::StepStatus::Running:
+      return bt::NodeStatus::Running;
+    case arm::StepStatus::Success:
+      return bt::NodeStatus::Success;
+    case arm::StepStatus::Failure:
+      return bt::NodeStatus::Failure;
   }
   return bt::NodeStatus::Failure;
 }
@@ -35,10 +39,12 @@ class PolicyActionRun final : public bt::ActionRun {
     const model::Domain& domain = sensor.domain();
     record_.action = bt::leafLabel(leaf_, {&domain, &sensor.taskSet()});
     record_.start = backend_.world_.time();
-    if (leaf_.id >= domain.actions.size()) return fail("unknown action id " + std::to_string(leaf_.id));
+    if (leaf_.id >= domain.actions.size())
+      return fail("unknown action id " + std::to_string(leaf_.id));
     const model::ActionSchema& action = domain.actions[leaf_.id];
     PolicyChoice choice;
-    if (auto it = backend_.options_.policies.find(leaf_.id); it != backend_.options_.policies.end()) {
+    if (auto it = backend_.options_.policies.find(leaf_.id);
+        it != backend_.options_.policies.end()) {
       choice = it->second;
     } else if (!action.policies.empty()) {
       choice.policy = action.policies.front();
@@ -67,8 +73,7 @@ class PolicyActionRun final : public bt::ActionRun {
     }
     const model::Scene& scene = domain.scenes.at(sensor.taskSet().scene);
     runner_ = std::make_unique<arm::PolicyRunner>(domain, scene, policy, std::move(binding),
-                                                  arm::standardPrimitives(),
-                                                  backend_.options_.arm);
+                                                  arm::standardPrimitives(), backend_.options_.arm);
     const bt::NodeStatus status = toNodeStatus(runner_->start(backend_.world_));
     if (status == bt::NodeStatus::Running) {
       backend_.running_.push_back(this);
@@ -82,8 +87,8 @@ class PolicyActionRun final : public bt::ActionRun {
     if (status == bt::NodeStatus::Running &&
         backend_.world_.time() - record_.start > backend_.options_.action_timeout) {
       runner_->halt(backend_.world_);
-      reason_ = "did not finish within " + std::to_string(int(backend_.options_.action_timeout)) +
-                " s";
+      reason_ =
+          "did not finish within " + std::to_string(int(backend_.options_.action_timeout)) + " s";
       status = bt::NodeStatus::Failure;
     }
     return status == bt::NodeStatus::Running ? status : finish(status);
@@ -173,20 +178,20 @@ void PhysicalBackend::advance(double dt) {
   if (disturbance_) disturbance_(world_, world_.time());
 }
 
-void PhysicalBackend::addTraceFields(nlohmann::json& line) const {
-  nlohmann::json robots = nlohmann::json::object();
+void PhysicalBackend::addTraceFields(Json& line) const {
+  Json robots = Json::object();
   for (sim::BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
     const Eigen::VectorXd q = world_.q(r);
     robots[world_.name(r)] = {{"q", std::vector<double>(q.data(), q.data() + q.size())},
                               {"gripper", world_.gripperWidth(r)}};
   }
-  nlohmann::json objects = nlohmann::json::object();
+  Json objects = Json::object();
   for (sim::BodyIndex o : world_.bodies(model::BodyRole::Object)) {
     const Eigen::Isometry3d pose = world_.pose(o);
     const Eigen::Quaterniond rotation(pose.linear());
     const Eigen::Vector3d p = pose.translation();
-    objects[world_.name(o)] = {p.x(), p.y(), p.z(), rotation.w(), rotation.x(), rotation.y(),
-                               rotation.z()};
+    objects[world_.name(o)] = {p.x(),        p.y(),        p.z(),       rotation.w(),
+                               rotation.x(), rotation.y(), rotation.z()};
   }
   line["robots"] = std::move(robots);
   line["objects"] = std::move(objects);

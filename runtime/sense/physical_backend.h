@@ -35,11 +35,11 @@ struct PhysicalOptions {
 
 // One action execution as the run saw it (for timelines and reports).
 struct ExecutionRecord {
-  std::string action;       // "Pick(panda, a, table)"
-  std::string policy;       // "top_grasp"
-  double start = 0, end = 0;  // world time
+  std::string action;                               // "Pick(panda, a, table)"
+  std::string policy;                               // "top_grasp"
+  double start = 0, end = 0;                        // world time
   bt::NodeStatus status = bt::NodeStatus::Running;  // SUCCESS, FAILURE, or IDLE when halted
-  std::string reason;       // why it failed / "halted"
+  std::string reason;                               // why it failed / "halted"
 };
 
 class PolicyActionRun;
@@ -55,7 +55,7 @@ class PhysicalBackend final : public bt::Backend {
   double time() const override;
   void advance(double dt) override;
   // "robots": {name: {"q": [...], "gripper": width}}, "objects": {name: [x, y, z, qw, qx, qy, qz]}
-  void addTraceFields(nlohmann::json& line) const override;
+  void addTraceFields(nlohmann::ordered_json& line) const override;
 
   // Called after every advance(), with the world time: how tests move objects mid-run.
   void setDisturbance(std::function<void(sim::World&, double time)> disturbance) {

@@ -41,8 +41,8 @@ struct TreeBuilder {
   }
   // ReactiveFallback(goal, ReactiveSequence(pre..., action)): one BT-expansion step.
   model::BtNode achieve(model::BtNode goal, std::vector<model::BtNode> then) const {
-    return control(Kind::ReactiveFallback, {std::move(goal), control(Kind::ReactiveSequence,
-                                                                     std::move(then))});
+    return control(Kind::ReactiveFallback,
+                   {std::move(goal), control(Kind::ReactiveSequence, std::move(then))});
   }
   // On(x, y) by picking x from the table and stacking it.
   model::BtNode stack(const std::string& x, const std::string& y) const {
@@ -93,8 +93,8 @@ TEST_CASE("a planned-shape tree stacks a on b in simulation, with On sensed from
   CHECK(result.status == bt::NodeStatus::Success);
   // Each action is halted by its ReactiveFallback the tick its goal is sensed: Pick when the
   // grasp engages (Holding), Stack when a is released onto b (On) — BT.CPP does the same.
-  CHECK(executions(backend) == std::vector<std::string>{"Pick(panda, a, table) halted",
-                                                        "Stack(panda, a, b) halted"});
+  CHECK(executions(backend) ==
+        std::vector<std::string>{"Pick(panda, a, table) halted", "Stack(panda, a, b) halted"});
   CHECK(sensed(blocks, sensor, *world, "On(a, b)"));
   CHECK(sensed(blocks, sensor, *world, "HandEmpty(panda)"));
   CHECK(backend.unsensed().empty());

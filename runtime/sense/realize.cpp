@@ -11,9 +11,9 @@ namespace btgc::sense {
 
 namespace {
 
-constexpr double kDrop = 0.001;        // m: objects are set this far above their support
-constexpr double kClearance = 0.015;   // m: gap kept between objects set down side by side
-constexpr double kRobotKeepOut = 0.15; // m: radius around a robot base where nothing is set
+constexpr double kDrop = 0.001;         // m: objects are set this far above their support
+constexpr double kClearance = 0.015;    // m: gap kept between objects set down side by side
+constexpr double kRobotKeepOut = 0.15;  // m: radius around a robot base where nothing is set
 constexpr int kSpotTries = 400;
 
 double yawOf(const Eigen::Isometry3d& pose) {
@@ -101,8 +101,8 @@ std::optional<Eigen::Isometry3d> RealizeContext::findSpot(
 
 bool RealizeContext::placeOn(BodyIndex x, BodyIndex s) {
   if (world_.role(s) == model::BodyRole::Object) {
-    if (world_.holder(s)) return fail(world_.name(x) + " cannot be put on " + world_.name(s) +
-                                      ", which is held");
+    if (world_.holder(s))
+      return fail(world_.name(x) + " cannot be put on " + world_.name(s) + ", which is held");
     const Eigen::Isometry3d s_pose = world_.pose(s);
     Eigen::Vector3d centre = s_pose.translation();
     centre.z() = topOf(world_, s) + halfExtents(world_.shape(x)).z() + kDrop;
@@ -128,8 +128,9 @@ bool RealizeContext::moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid) 
     for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
       if (isRegion(world_, f) || std::count(avoid.begin(), avoid.end(), f)) continue;
       std::optional<Eigen::Isometry3d> spot =
-          findSpot(x, f, need_reach ? std::function<bool(const Eigen::Vector3d&)>(in_reach)
-                                    : std::function<bool(const Eigen::Vector3d&)>());
+          findSpot(x, f,
+                   need_reach ? std::function<bool(const Eigen::Vector3d&)>(in_reach)
+                              : std::function<bool(const Eigen::Vector3d&)>());
       if (spot) {
         world_.setObjectPose(x, *spot);
         return true;
@@ -146,7 +147,7 @@ namespace {
 struct Item {
   model::GroundLiteral literal;
   SenseCall call;
-  int depth = 0;     // support relations: how many supports are placed below
+  int depth = 0;        // support relations: how many supports are placed below
   bool region = false;  // support relations: s is a region (placed before plain surfaces)
 };
 
@@ -208,7 +209,8 @@ RealizeResult realizeState(sim::World& world, const PredicateSensor& sensor,
 
   std::vector<model::GroundLiteral> wanted = literals;
   if (options.closed_world) {
-    for (model::GroundLiteral& l : allOtherAtoms(world, sensor, literals)) wanted.push_back(std::move(l));
+    for (model::GroundLiteral& l : allOtherAtoms(world, sensor, literals))
+      wanted.push_back(std::move(l));
   }
 
   std::vector<Item> items;

@@ -97,8 +97,8 @@ TEST_CASE("a block with nowhere else to go is stacked on a clear block") {
   Example blocks("blocks.btg");
   PredicateSensor sensor(*blocks.domain, *blocks.set);
   std::unique_ptr<sim::World> world = blocks.world();
-  const RealizeResult r = realizeState(
-      *world, sensor, literals(blocks, {"not On(a, table)", "not Holding(panda, a)"}));
+  const RealizeResult r =
+      realizeState(*world, sensor, literals(blocks, {"not On(a, table)", "not Holding(panda, a)"}));
   CHECK_MESSAGE(r.ok, problems(r));
   CHECK(holds(blocks, sensor, *world, "On(a, b)"));  // b is the first clear block
 }

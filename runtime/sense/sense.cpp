@@ -86,8 +86,8 @@ bool PredicateSensor::diagnose(model::PredicateId predicate,
   const model::Predicate& p = domain_.predicates[predicate];
   const std::string name = domain_.nameOf(p.name);
   if (!p.sense) {
-    diags.report(DiagnosticKind::PredicateNotSensed, where.valid() ? where : p.span, {name})
-        .hint = "add `sense <function>(...)` to the predicate's declaration";
+    diags.report(DiagnosticKind::PredicateNotSensed, where.valid() ? where : p.span, {name}).hint =
+        "add `sense <function>(...)` to the predicate's declaration";
     return true;
   }
   const std::string sense_name = domain_.nameOf(domain_.senses[p.sense->sense].name);

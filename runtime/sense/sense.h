@@ -25,14 +25,14 @@ using SenseArgs = std::vector<BodyIndex>;  // scene bodies, one per sense parame
 
 // The tolerances of the standard senses (docs/runtime.md, "Senses", explains each).
 struct SenseTolerances {
-  double support_gap = 0.01;        // m: |bottom of x - top of s| for x to rest on s
-  double rest_speed = 0.3;          // m/s: x moving faster is not at rest
-  double rest_spin = 3.0;           // rad/s
-  double clear_inset = 0.002;       // m: footprints must overlap by more than this to occupy s
-  double reach_min = 0.20;          // m: horizontal distance from the robot base...
-  double reach_max = 0.78;          // m: ...within which an object is in reach
-  double reach_height = 0.60;       // m: |height of x above the base| for in_reach
-  double near_distance = 0.15;      // m: horizontal distance between centres for near(x, y)
+  double support_gap = 0.01;    // m: |bottom of x - top of s| for x to rest on s
+  double rest_speed = 0.3;      // m/s: x moving faster is not at rest
+  double rest_spin = 3.0;       // rad/s
+  double clear_inset = 0.002;   // m: footprints must overlap by more than this to occupy s
+  double reach_min = 0.20;      // m: horizontal distance from the robot base...
+  double reach_max = 0.78;      // m: ...within which an object is in reach
+  double reach_height = 0.60;   // m: |height of x above the base| for in_reach
+  double near_distance = 0.15;  // m: horizontal distance between centres for near(x, y)
 };
 
 class RealizeContext;  // realize.h
@@ -46,11 +46,11 @@ using Realizer = std::function<bool(RealizeContext&, const SenseArgs& args, bool
 enum class SenseArg : std::uint8_t { Robot, Object, Body };
 
 struct SenseDefinition {
-  std::string name;                           // as declared in .btg: "resting_on"
+  std::string name;  // as declared in .btg: "resting_on"
   std::vector<SenseArg> params;
   std::function<bool(const sim::World&, const SenseArgs&, const SenseTolerances&)> test;
   Realizer realize;
-  int stage = 0;  // realizers run in ascending stage order (grasps before placements...)
+  int stage = 0;        // realizers run in ascending stage order (grasps before placements...)
   std::string summary;  // one line for docs and --help: "x rests on s's top, at rest, not held"
   // (x, s) where x is carried by s: realizeState places supports before what they carry.
   bool support_relation = false;

@@ -130,7 +130,8 @@ bool realizeRestingOn(RealizeContext& ctx, const SenseArgs& args, bool value) {
   // Somewhere else on a fixture; failing that (s is the only surface), on top of a clear object.
   if (!moveAwayQuietly(ctx, x, s)) {
     const std::optional<BodyIndex> base = clearObject(ctx, x, s, /*movable_only=*/false);
-    if (!base) return ctx.fail("no place other than " + quoted(w, s) + " can carry " + quoted(w, x));
+    if (!base)
+      return ctx.fail("no place other than " + quoted(w, s) + " can carry " + quoted(w, x));
     if (!ctx.placeOn(x, *base)) return false;
   }
   ctx.pin(x);

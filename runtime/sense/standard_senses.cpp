@@ -55,41 +55,58 @@ void addStandardSenses(SenseRegistry& registry) {
   // Realizer stages: grasps first (they decide which objects are in a hand), then supports
   // bottom-up, then clearing surfaces, then filling an empty hand, then reach, each moving only
   // what earlier stages left free.
-  registry.add({"grasped", {A::Robot, A::Object},
+  registry.add({"grasped",
+                {A::Robot, A::Object},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
                   return w.holder(a[1]) == a[0];
                 },
-                realizeGrasped, 0, "x is welded to r's hand (the assisted grasp is engaged)"});
-  registry.add({"gripper_empty", {A::Robot},
+                realizeGrasped,
+                0,
+                "x is welded to r's hand (the assisted grasp is engaged)"});
+  registry.add({"gripper_empty",
+                {A::Robot},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
                   return !w.heldObject(a[0]).has_value();
                 },
-                realizeGripperEmpty, 3, "r's hand holds no object"});
-  registry.add({"resting_on", {A::Object, A::Body},
+                realizeGripperEmpty,
+                3,
+                "r's hand holds no object"});
+  registry.add({"resting_on",
+                {A::Object, A::Body},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances& t) {
                   return restingOn(w, a[0], a[1], t);
                 },
-                realizeRestingOn, 1,
+                realizeRestingOn,
+                1,
                 "x is not held, its bottom is within 1 cm of s's top, its centre is over s, and "
                 "it is at rest",
                 /*support_relation=*/true});
-  registry.add({"nothing_on", {A::Body},
+  registry.add({"nothing_on",
+                {A::Body},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances& t) {
                   return nothingOn(w, a[0], t);
                 },
-                realizeNothingOn, 2, "no free object lies on s's top"});
-  registry.add({"in_reach", {A::Robot, A::Body},
+                realizeNothingOn,
+                2,
+                "no free object lies on s's top"});
+  registry.add({"in_reach",
+                {A::Robot, A::Body},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances& t) {
                   return inReach(w, a[0], a[1], t);
                 },
-                realizeInReach, 4, "x is within the reach annulus around r's base"});
-  registry.add({"near", {A::Body, A::Body},
+                realizeInReach,
+                4,
+                "x is within the reach annulus around r's base"});
+  registry.add({"near",
+                {A::Body, A::Body},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances& t) {
-                  return a[0] != a[1] && horizontalDistance(w.pose(a[0]).translation(),
-                                                            w.pose(a[1]).translation()) <=
-                                             t.near_distance;
+                  return a[0] != a[1] &&
+                         horizontalDistance(w.pose(a[0]).translation(),
+                                            w.pose(a[1]).translation()) <= t.near_distance;
                 },
-                realizeNear, 4, "the centres of x and y are within 15 cm horizontally"});
+                realizeNear,
+                4,
+                "the centres of x and y are within 15 cm horizontally"});
 }
 
 }  // namespace btgc::sense

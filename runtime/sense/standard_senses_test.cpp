@@ -45,7 +45,8 @@ TEST_CASE("the initial Blocks scene reads as its task set's init") {
   CHECK_FALSE(holds(*world, "Clear(table)"));  // blocks stand on it
 }
 
-TEST_CASE("a block dropped onto another comes to rest on it, and the lower one is no longer clear") {
+TEST_CASE(
+    "a block dropped onto another comes to rest on it, and the lower one is no longer clear") {
   Example blocks("blocks.btg");
   Sensed holds(blocks);
   std::unique_ptr<sim::World> world = blocks.world();

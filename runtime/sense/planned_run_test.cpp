@@ -1,0 +1,92 @@
+// The planner's trees run against the simulated Panda: the six goals of examples/blocks.btg and
+// examples/cover.btg, and a planned run that recovers from a disturbance.
+#include <doctest/doctest.h>
+
+#include "compiler/plan/plan.h"
+#include "runtime/bt/bt.h"
+#include "runtime/sense/physical_backend.h"
+#include "runtime/sense/test_worlds.h"
+
+namespace btgc::sense {
+namespace {
+
+using testing::Example;
+
+struct PlannedRun {
+  bt::RunResult result;
+  std::string unmet;  // goal literals that do not read true at the end
+  std::size_t executions = 0;
+};
+
+PlannedRun runPlanned(const Example& e, const std::string& task_name,
+                      std::function<void(sim::World&, PhysicalBackend&)> disturb = {}) {
+  const model::Domain& domain = *e.domain;
+  const auto set_index = static_cast<std::uint32_t>(e.set - domain.task_sets.data());
+  std::uint32_t task = 0;
+  while (domain.nameOf(e.set->tasks.at(task).name) != task_name) ++task;
+  plan::PlanOptions options;
+  options.tasks = {task};
+  const plan::PlanResult planned = plan::Plan(domain, set_index, options);
+  REQUIRE(planned.tasks.at(0).tree);
+
+  std::unique_ptr<sim::World> world = e.world();
+  PredicateSensor sensor(domain, *e.set);
+  PhysicalBackend backend(*world, sensor);
+  if (disturb) {
+    backend.setDisturbance([&](sim::World& w, double) { disturb(w, backend); });
+  }
+  bt::Tree tree(planned.tasks[0].tree->root, {&domain, e.set});
+  bt::RunOptions run_options;
+  run_options.max_time = 120;
+  PlannedRun out;
+  out.result = bt::run(tree, backend, run_options);
+  for (const model::GroundLiteral& goal : e.set->tasks[task].goal) {
+    if (sensor.holds(*world, goal.predicate, goal.args) != std::optional<bool>(!goal.negated)) {
+      out.unmet += domain.toString(goal, *e.set) + " ";
+    }
+  }
+  out.executions = backend.executions().size();
+  for (const ExecutionRecord& r : backend.executions()) {
+    if (r.status == bt::NodeStatus::Failure) MESSAGE(r.action << " failed: " << r.reason);
+  }
+  return out;
+}
+
+TEST_CASE("every goal of Blocks and Cover runs to success in simulation") {
+  for (const char* file : {"blocks.btg", "cover.btg"}) {
+    Example e(file);
+    for (const model::Task& task : e.set->tasks) {
+      const std::string name = e.domain->nameOf(task.name);
+      CAPTURE(file);
+      CAPTURE(name);
+      const PlannedRun run = runPlanned(e, name);
+      CHECK(run.result.status == bt::NodeStatus::Success);
+      CHECK(run.unmet == "");
+    }
+  }
+}
+
+TEST_CASE("a planned run recovers when a block it has stacked is knocked back to the table") {
+  Example blocks("blocks.btg");
+  // medium: On(c, b), On(b, a). Once b stands on a and the arm goes for c, b is put back
+  // on the table: On(b, a) fails, and the tree must stack b again before it can finish.
+  bool knocked = false;
+  const sim::BodyIndex a = blocks.body("a"), b = blocks.body("b");
+  PredicateSensor probe(*blocks.domain, *blocks.set);
+  const model::GroundLiteral b_on_a = blocks.literal("On(b, a)");
+  const PlannedRun run = runPlanned(blocks, "medium", [&](sim::World& w, PhysicalBackend&) {
+    if (knocked || !probe.holds(w, b_on_a.predicate, b_on_a.args).value_or(false)) return;
+    if (w.heldObject(blocks.body("panda"))) return;  // wait until the hand is free again
+    Eigen::Isometry3d spot = Eigen::Isometry3d::Identity();
+    spot.translation() = w.pose(a).translation() + Eigen::Vector3d(0.1, -0.2, 0);
+    w.setObjectPose(b, spot);
+    knocked = true;
+  });
+  CHECK(knocked);
+  CHECK(run.result.status == bt::NodeStatus::Success);
+  CHECK(run.unmet == "");
+  CHECK(run.executions > 4);  // more than the four actions of the undisturbed plan
+}
+
+}  // namespace
+}  // namespace btgc::sense
