@@ -28,6 +28,10 @@ target_link_libraries(btgc_driver_test PRIVATE btgc_driver doctest::doctest)
 target_compile_definitions(btgc_driver_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_driver_test TEST_PREFIX "driver: ")
 
+# btgc ground: the grounding engine, with trials in the simulation (or the symbolic tabletop).
+target_sources(btgc_driver PRIVATE ground_command.cpp)
+target_link_libraries(btgc_driver PRIVATE btgc_ground btgc_ground_testing btgc_trial)
+
 # btgc plan and btgc export.
 target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_test.cpp)
 

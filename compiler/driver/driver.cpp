@@ -12,6 +12,7 @@
 #include "compiler/driver/driver_context.h"
 #include "compiler/driver/lint_command.h"
 #include "compiler/driver/export_command.h"
+#include "compiler/driver/ground_command.h"
 #include "compiler/driver/plan_command.h"
 #include "compiler/driver/run_command.h"
 
@@ -206,6 +207,50 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
     addChoice(command, "--tree", options.tree,
               {{"explored", plan::TreeScope::Explored}, {"path", plan::TreeScope::Path}},
               "Tree scope (see btgc plan --help)");
+    addCompileFlags(command, options.compile);
+  }
+  {
+    auto [options, command] = registry.add<GroundCommandOptions>(
+        app, "ground", "Ground a complete and consistent BT system (CABTO): propose, sample, refine",
+        "  btgc ground examples/blocks_holes.btg\n"
+        "  btgc ground examples/cover_bare.btg -o out/cover --jobs 2 --seed 3\n"
+        "  btgc ground examples/blocks_defects.btg --max-trials 16 --budget 120\n"
+        "  btgc ground domain.btg --proposer llm --llm-endpoint http://localhost:8080/v1 "
+        "--llm-model gpt-4o\n"
+        "Exit 0 when complete and consistent, 3 when not (the report says what is missing).\n",
+        RunGround);
+    command->add_option("file", options.file, "The .btg file")->required()->type_name("FILE");
+    command->add_option("-o,--output", options.output_dir,
+                        "Write the grounded system into DIR (default build/ground/<domain>/)")
+        ->type_name("DIR");
+    command->add_option("--seed", options.seed, "Seed of every random choice (default 1)");
+    command->add_option("--jobs", options.jobs, "Trials in parallel (default: one per core)");
+    command->add_option("--max-trials", options.max_trials,
+                        "N_max: trials per candidate model before it is refined (default 12)");
+    command->add_option("--budget", options.budget,
+                        "Stop after this many seconds of wall time with a partial report")
+        ->type_name("SECONDS");
+    command->add_flag("--fresh", options.fresh, "Ignore the cache of verified actions in DIR");
+    command->add_option("--proposer", options.proposer,
+                        "Model proposer: contextual (offline, the default) or llm");
+    command->add_option("--llm-endpoint", options.llm_endpoint,
+                        "OpenAI-compatible API base URL for --proposer llm (key: $OPENAI_API_KEY)")
+        ->type_name("URL");
+    command->add_option("--llm-model", options.llm_model, "Model name for --proposer llm");
+    command->add_flag("--no-planning-contexts", options.no_planning_contexts,
+                      "Ablation: propose without the planner's contexts (the paper's w/o)");
+    command->add_flag("--no-execution-contexts", options.no_execution_contexts,
+                      "Ablation: sample hyperparameters blindly");
+    addChoice(command, "--world", options.world,
+              {{"sim", GroundWorld::Simulation}, {"symbolic", GroundWorld::Symbolic}},
+              "Where trials run: sim (Simbody, the default) or symbolic (a tabletop without "
+              "physics, for quick experiments and tests)");
+    addChoice(command, "--report", options.report_format,
+              {{"text", GroundReportFormat::Text}, {"json", GroundReportFormat::Json}},
+              "The report on stdout: text (the default) or json");
+    command->add_flag("--quiet", options.quiet, "Write the files only: no report, no progress");
+    command->add_flag("--no-timings", options.no_timings,
+                      "Leave wall times out of the reports (reproducible output)");
     addCompileFlags(command, options.compile);
   }
   {

@@ -8,3 +8,6 @@ add_executable(btgc_emit_test emit_test_main.cpp leaf_text_test.cpp btcpp_xml_te
 target_link_libraries(btgc_emit_test PRIVATE btgc_emit btgc_plan_testing nlohmann_json::nlohmann_json
                       doctest::doctest)
 doctest_discover_tests(btgc_emit_test)
+# The .btg printer of the grounding engine (compiler/ground's outputs).
+target_sources(btgc_emit PRIVATE btg_source.cpp)
+target_sources(btgc_emit_test PRIVATE btg_source_test.cpp)

@@ -11,6 +11,7 @@ std::string clause(const model::Domain& d, const model::ActionSchema& a, const c
                    const model::LiteralSet& set) {
   std::string out = std::string("  ") + name + ":";
   if (set.hole) return out + " ?;\n";
+  if (set.literals.empty()) return out + " ;\n";
   for (std::size_t i = 0; i < set.literals.size(); ++i)
     out += (i ? ", " : " ") + d.toString(set.literals[i], a);
   return out + ";\n";
