@@ -2,6 +2,18 @@
 
 namespace btgc {
 
+SymbolTable::SymbolTable(const SymbolTable& other) : names_(other.names_) {
+  for (std::uint32_t i = 0; i < names_.size(); ++i) index_.emplace(std::string_view(names_[i]), i);
+}
+
+SymbolTable& SymbolTable::operator=(const SymbolTable& other) {
+  if (this != &other) {
+    SymbolTable copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
 Symbol SymbolTable::intern(std::string_view name) {
   auto it = index_.find(name);
   if (it != index_.end()) return Symbol{it->second};

@@ -20,6 +20,13 @@ struct Symbol {
 
 class SymbolTable {
  public:
+  SymbolTable() = default;
+  // A copy has its own index: the index holds views of the names, which must be the copy's.
+  SymbolTable(const SymbolTable& other);
+  SymbolTable& operator=(const SymbolTable& other);
+  SymbolTable(SymbolTable&&) noexcept = default;  // a deque's elements stay where they are
+  SymbolTable& operator=(SymbolTable&&) noexcept = default;
+
   Symbol intern(std::string_view name);
   Symbol find(std::string_view name) const;  // invalid Symbol when never interned
   const std::string& name(Symbol s) const { return names_.at(s.id); }
