@@ -13,7 +13,8 @@ namespace btgc::driver {
 namespace {
 
 struct RunHarness {
-  RealFileSystem fs;
+  RealFileSystem real;
+  OverlayFileSystem fs{&real};
   DriverEnvironment environment;
   std::string out, err;
   RunHarness() { environment.stdlib_override = std::string(BTGC_SOURCE_ROOT) + "/stdlib"; }
@@ -27,6 +28,13 @@ struct RunHarness {
 };
 
 const std::string kBlocks = std::string(BTGC_SOURCE_ROOT) + "/examples/blocks.btg";
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 TEST_CASE("btgc run plans Blocks' easy goal, executes it in simulation and records a trace") {
   RunHarness h;
@@ -47,6 +55,33 @@ TEST_CASE("btgc run plans Blocks' easy goal, executes it in simulation and recor
   CHECK(first.rfind("{\"tick\":1,\"time\":0.0,\"root\":\"RUNNING\"", 0) == 0);
   CHECK(first.find("\"objects\":{\"a\":[") != std::string::npos);
   std::remove(trace.c_str());
+}
+
+TEST_CASE("btgc run executes a tree that btgc plan wrote as BT.CPP XML") {
+  RunHarness h;
+  const std::string xml = "run_command_test_easy.xml";
+  REQUIRE(h.run({"plan", kBlocks, "--task", "easy", "--format", "xml", "-o", xml}) == 0);
+  CHECK(h.run({"run", kBlocks, "--task", "easy", "--tree", xml}) == 0);
+  CHECK(h.out.find("tree read from " + xml) != std::string::npos);
+  CHECK(h.out.find("\nSUCCESS after ") != std::string::npos);
+  std::remove(xml.c_str());
+}
+
+TEST_CASE("a scene that contradicts init is set up to match it before the run") {
+  RunHarness h;
+  // Block a starts on top of b, while init says On(a, table) and Clear(b).
+  std::string text = readText(kBlocks);
+  const std::string from = "at (0.45, -0.15, 0.02) mass 0.1kg color red";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), "at (0.45, -0.05, 0.061) mass 0.1kg color red");
+  const std::string file = std::string(BTGC_SOURCE_ROOT) + "/examples/misplaced_blocks.btg";
+  h.fs.set(file, text);
+  CHECK(h.run({"run", file, "--task", "easy", "--seed", "4"}) == 0);
+  CAPTURE(h.out);
+  CHECK(h.out.find("note: the scene does not show 2 init literal(s); set up to match init\n") !=
+        std::string::npos);
+  CHECK(h.out.find("state   Clear(b), On(a, table)") != std::string::npos);
+  CHECK(h.out.find("\nSUCCESS after ") != std::string::npos);
 }
 
 TEST_CASE("btgc run stops at the time limit with exit code 4") {

@@ -156,10 +156,24 @@ std::vector<model::GroundLiteral> allOtherAtoms(const sim::World& world,
                                                 const std::vector<model::GroundLiteral>& given) {
   const model::Domain& domain = sensor.domain();
   const model::TaskSet& set = sensor.taskSet();
+  // Only predicates the models or the task set talk about have a symbolic truth to match.
+  std::vector<bool> used(domain.predicates.size(), false);
+  auto mark = [&](model::PredicateId p) {
+    if (p < used.size()) used[p] = true;
+  };
+  for (const model::ActionSchema& action : domain.actions) {
+    for (const model::LiteralSet* part : {&action.pre, &action.add, &action.del}) {
+      for (const model::Literal& l : part->literals) mark(l.predicate);
+    }
+  }
+  for (const model::GroundLiteral& l : set.init) mark(l.predicate);
+  for (const model::Task& task : set.tasks) {
+    for (const model::GroundLiteral& l : task.goal) mark(l.predicate);
+  }
   std::vector<model::GroundLiteral> out;
   for (model::PredicateId p = 0; p < domain.predicates.size(); ++p) {
     const model::Predicate& predicate = domain.predicates[p];
-    if (!predicate.sense) continue;
+    if (!predicate.sense || !used[p]) continue;
     std::vector<std::vector<model::ObjectIndex>> choices;
     for (const model::Parameter& param : predicate.params) {
       choices.push_back(domain.objectsOfType(set, param.type.object_type));

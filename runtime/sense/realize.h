@@ -60,8 +60,9 @@ struct RealizeOptions {
   std::uint64_t seed = 0;
   double settle_time = 0.3;  // s of simulated time after the set-up, before verification
   // Also make every other sensable atom of the task set false (closed world), as a trial's start
-  // state requires. Atoms that already read false cost nothing; atoms over fixtures and robots
-  // only (InReach(panda, table)) are facts of the scene and are left as they are.
+  // state requires. Atoms that already read false cost nothing. Left as they are: atoms over
+  // fixtures and robots only (InReach(panda, table)), facts of the scene that nothing can change,
+  // and atoms of predicates that no action, init or goal mentions (they have no symbolic truth).
   bool closed_world = false;
 };
 
