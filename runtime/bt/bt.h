@@ -52,6 +52,11 @@ class Backend {
 
 using NodeIndex = std::uint32_t;  // preorder index of a node in its Tree; the root is 0
 
+const char* kindName(model::BtNode::Kind kind);  // "ReactiveSequence", "Condition", ...
+inline bool isLeaf(model::BtNode::Kind kind) {
+  return kind == model::BtNode::Kind::Condition || kind == model::BtNode::Kind::Action;
+}
+
 // Human-readable names for leaves: "Pick(panda, a, table)", "not Clear(a)". Without a Domain the
 // names are "action3(0, 1)" / "predicate2(1)".
 struct LeafNames {

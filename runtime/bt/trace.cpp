@@ -7,32 +7,6 @@ namespace btgc::bt {
 
 using Json = nlohmann::ordered_json;  // fields in the documented order
 
-namespace {
-
-bool isControl(model::BtNode::Kind kind) {
-  return kind != model::BtNode::Kind::Condition && kind != model::BtNode::Kind::Action;
-}
-
-const char* kindName(model::BtNode::Kind kind) {
-  switch (kind) {
-    case model::BtNode::Kind::Sequence:
-      return "Sequence";
-    case model::BtNode::Kind::Fallback:
-      return "Fallback";
-    case model::BtNode::Kind::ReactiveSequence:
-      return "ReactiveSequence";
-    case model::BtNode::Kind::ReactiveFallback:
-      return "ReactiveFallback";
-    case model::BtNode::Kind::Condition:
-      return "Condition";
-    case model::BtNode::Kind::Action:
-      return "Action";
-  }
-  return "?";
-}
-
-}  // namespace
-
 void TraceRecorder::onTick(const RunContext& run, const TickRecord& record) {
   const Tree& tree = run.tree();
   if (!wrote_header_) {
@@ -65,7 +39,7 @@ std::string compactChanges(const Tree& tree, const std::vector<StatusChange>& ch
     const bool halted = change.from == NodeStatus::Running && change.to == NodeStatus::Idle;
     if (change.to == NodeStatus::Idle && !halted) continue;  // a completed node being reset
     if (!out.empty()) out += ' ';
-    if (isControl(tree.kind(change.node))) {
+    if (!isLeaf(tree.kind(change.node))) {
       out += kindName(tree.kind(change.node));
       out += '#' + std::to_string(change.node);
     } else {

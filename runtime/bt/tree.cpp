@@ -21,9 +21,7 @@ const char* statusName(NodeStatus status) {
   return "?";
 }
 
-namespace {
-
-const char* controlName(model::BtNode::Kind kind) {
+const char* kindName(model::BtNode::Kind kind) {
   switch (kind) {
     case model::BtNode::Kind::Sequence:
       return "Sequence";
@@ -40,12 +38,6 @@ const char* controlName(model::BtNode::Kind kind) {
   }
   return "?";
 }
-
-bool isLeaf(model::BtNode::Kind kind) {
-  return kind == model::BtNode::Kind::Condition || kind == model::BtNode::Kind::Action;
-}
-
-}  // namespace
 
 std::string leafLabel(const model::BtNode& leaf, const LeafNames& names) {
   const bool is_action = leaf.kind == model::BtNode::Kind::Action;
@@ -106,13 +98,13 @@ struct TreeBuilder {
         break;
     }
     if (isLeaf(data.kind) && !data.children.empty()) {
-      throw std::invalid_argument(std::string("a ") + controlName(data.kind) +
+      throw std::invalid_argument(std::string("a ") + kindName(data.kind) +
                                   " leaf of a behavior tree has children");
     }
     TreeNode* raw = node.get();
     nodes.push_back(std::move(node));
     parents.push_back(parent);
-    labels.push_back(isLeaf(data.kind) ? leafLabel(data, names) : controlName(data.kind));
+    labels.push_back(isLeaf(data.kind) ? leafLabel(data, names) : kindName(data.kind));
     for (const model::BtNode& child : data.children) {
       static_cast<ControlNode*>(raw)->addChild(add(child, index));
     }

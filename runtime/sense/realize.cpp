@@ -72,8 +72,8 @@ bool RealizeContext::spotIsFree(BodyIndex x, BodyIndex s, const Eigen::Vector3d&
   return true;
 }
 
-std::optional<Eigen::Isometry3d> RealizeContext::findSpot(
-    BodyIndex x, BodyIndex s, const std::function<bool(const Eigen::Vector3d&)>& accept) {
+std::optional<Eigen::Isometry3d> RealizeContext::findSpot(BodyIndex x, BodyIndex s,
+                                                          const SpotTest& accept) {
   const model::Shape::Kind kind = world_.shape(s).kind;
   if (kind == model::Shape::Kind::Urdf) return std::nullopt;
   const Eigen::Isometry3d s_pose = world_.pose(s);
@@ -115,8 +115,20 @@ bool RealizeContext::placeOn(BodyIndex x, BodyIndex s) {
   return true;
 }
 
-bool RealizeContext::moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid) {
-  auto in_reach = [&](const Eigen::Vector3d& c) {
+bool RealizeContext::moveTo(BodyIndex x, const std::vector<BodyIndex>& avoid,
+                            const SpotTest& accept) {
+  for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
+    if (isRegion(world_, f) || std::count(avoid.begin(), avoid.end(), f)) continue;
+    if (std::optional<Eigen::Isometry3d> spot = findSpot(x, f, accept)) {
+      world_.setObjectPose(x, *spot);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool RealizeContext::moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid, bool report) {
+  auto well_in_reach = [&](const Eigen::Vector3d& c) {
     for (BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
       const double d = horizontalDistance(world_.basePose(r).translation(), c);
       // A margin inside the sensed annulus so that policies can still act on x there.
@@ -124,20 +136,8 @@ bool RealizeContext::moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid) 
     }
     return world_.bodies(model::BodyRole::Robot).empty();
   };
-  for (bool need_reach : {true, false}) {
-    for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
-      if (isRegion(world_, f) || std::count(avoid.begin(), avoid.end(), f)) continue;
-      std::optional<Eigen::Isometry3d> spot =
-          findSpot(x, f,
-                   need_reach ? std::function<bool(const Eigen::Vector3d&)>(in_reach)
-                              : std::function<bool(const Eigen::Vector3d&)>());
-      if (spot) {
-        world_.setObjectPose(x, *spot);
-        return true;
-      }
-    }
-  }
-  return fail("no free spot to move " + world_.name(x) + " to");
+  if (moveTo(x, avoid, well_in_reach) || moveTo(x, avoid, {})) return true;
+  return report && fail("no free spot to move " + world_.name(x) + " to");
 }
 
 // ---------- realizeState

@@ -34,13 +34,16 @@ class RealizeContext {
   // Puts object x upright on s: centred on s's top when s is an object, else at a free spot of
   // s (a region: its centre when free). False (with a problem) when there is no room.
   bool placeOn(BodyIndex x, BodyIndex s);
-  // Moves object x to a free spot on a fixture that is none of `avoid` (and no region, which
-  // would occupy it), preferring spots in reach of a robot. False when there is no room.
-  bool moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid);
+  // Where an object's centre may go (a spot's acceptance test); empty: anywhere free.
+  using SpotTest = std::function<bool(const Eigen::Vector3d& centre)>;
   // A free upright pose for x on support fixture s whose centre satisfies `accept`.
-  std::optional<Eigen::Isometry3d> findSpot(
-      BodyIndex x, BodyIndex s,
-      const std::function<bool(const Eigen::Vector3d& centre)>& accept = {});
+  std::optional<Eigen::Isometry3d> findSpot(BodyIndex x, BodyIndex s, const SpotTest& accept = {});
+  // Moves object x to the first free spot `accept` takes on a plain fixture (no region, which x
+  // would occupy) that is none of `avoid`. False, and nothing moves, when there is none.
+  bool moveTo(BodyIndex x, const std::vector<BodyIndex>& avoid, const SpotTest& accept);
+  // moveTo preferring spots well inside a robot's reach; records a problem (unless !report) when
+  // there is no room at all.
+  bool moveAway(BodyIndex x, const std::vector<BodyIndex>& avoid, bool report = true);
 
   // Records why a literal could not be realized; returns false for `return ctx.fail(...)`.
   bool fail(std::string reason);

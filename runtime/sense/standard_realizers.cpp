@@ -22,19 +22,6 @@ bool movable(RealizeContext& ctx, BodyIndex x, const std::string& why) {
   return true;
 }
 
-// moveAway without recording a problem when there is no room (the caller has a fallback).
-bool moveAwayQuietly(RealizeContext& ctx, BodyIndex x, BodyIndex avoid) {
-  sim::World& w = ctx.world();
-  for (BodyIndex f : w.bodies(model::BodyRole::Fixture)) {
-    if (f == avoid || w.shape(f).kind == model::Shape::Kind::Region) continue;
-    if (std::optional<Eigen::Isometry3d> spot = ctx.findSpot(x, f)) {
-      w.setObjectPose(x, *spot);
-      return true;
-    }
-  }
-  return false;
-}
-
 // The first object (in scene order) that is free-standing and clear: not held, nothing on it,
 // not `a` or `b`, and not what either of them stands on. With `movable_only`, pinned objects are
 // skipped (the object itself is about to move: into a hand, onto a surface).
@@ -52,19 +39,14 @@ std::optional<BodyIndex> clearObject(RealizeContext& ctx, BodyIndex a, BodyIndex
   return std::nullopt;
 }
 
-// Moves x to a spot on any plain fixture whose centre satisfies `accept`.
-bool relocate(RealizeContext& ctx, BodyIndex x,
-              const std::function<bool(const Eigen::Vector3d&)>& accept, const char* why) {
-  sim::World& w = ctx.world();
-  for (BodyIndex f : w.bodies(model::BodyRole::Fixture)) {
-    if (w.shape(f).kind == model::Shape::Kind::Region) continue;
-    if (std::optional<Eigen::Isometry3d> spot = ctx.findSpot(x, f, accept)) {
-      w.setObjectPose(x, *spot);
-      ctx.pin(x);
-      return true;
-    }
+// Moves x to a spot on any plain fixture whose centre satisfies `accept`, and pins it there.
+bool relocate(RealizeContext& ctx, BodyIndex x, const RealizeContext::SpotTest& accept,
+              const char* why) {
+  if (!ctx.moveTo(x, {}, accept)) {
+    return ctx.fail("no free spot puts " + quoted(ctx.world(), x) + " " + why);
   }
-  return ctx.fail("no free spot puts " + quoted(w, x) + " " + why);
+  ctx.pin(x);
+  return true;
 }
 
 }  // namespace
@@ -128,7 +110,7 @@ bool realizeRestingOn(RealizeContext& ctx, const SenseArgs& args, bool value) {
   }
   if (!movable(ctx, x, "off a support")) return false;
   // Somewhere else on a fixture; failing that (s is the only surface), on top of a clear object.
-  if (!moveAwayQuietly(ctx, x, s)) {
+  if (!ctx.moveAway(x, {s}, /*report=*/false)) {
     const std::optional<BodyIndex> base = clearObject(ctx, x, s, /*movable_only=*/false);
     if (!base)
       return ctx.fail("no place other than " + quoted(w, s) + " can carry " + quoted(w, x));
