@@ -16,7 +16,8 @@ target_link_libraries(btgc_ground PUBLIC btgc_plan btgc_emit btgc_ast btgc_model
                                   PRIVATE nlohmann_json::nlohmann_json)
 
 # The symbolic fake world for tests and fast benchmarks.
-add_library(btgc_ground_testing STATIC testing/fake_trial_runner.cpp testing/tabletop_world.cpp)
+add_library(btgc_ground_testing STATIC testing/fake_trial_runner.cpp testing/tabletop_world.cpp
+                                       testing/tabletop_policies.cpp)
 target_link_libraries(btgc_ground_testing PUBLIC btgc_ground)
 
 if(TARGET btgc_check)

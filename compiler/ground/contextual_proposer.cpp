@@ -128,11 +128,74 @@ class ContextualProposer : public ModelProposer {
       if (s.schema.decl.del.hole)  // a change on an unbound object: a stale delete with `_`
         for (const Pattern& p : ind.unbound_deletes)
           if (hasWildcard(p)) m.del.push_back(p);
+      if (s.schema.decl.pre.hole) m = withoutImpliedPreconditions(ctx, schema, m);
       canonicalize(m);
       if (why) *why = "induced from " + std::to_string(ind.focus.size()) + " trials";
       return m;
     }
     return std::nullopt;
+  }
+
+  // Whether the task sets' declared inits state atoms of this kind (the predicate, with objects
+  // whose types fit the literal's parameters): InReach(r, s) over tables is, InReach(r, x) over
+  // cups is not, when the author only says which tables an arm reaches.
+  bool declaredKind(const GroundingContext& ctx, const model::ActionSchema& decl,
+                    const Literal& lit) const {
+    for (const model::TaskSet& set : ctx.domain.task_sets)
+      for (const GroundLiteral& g : set.init) {
+        if (g.predicate != lit.predicate || g.negated || !g.span.valid()) continue;
+        bool fits = true;
+        for (std::size_t k = 0; k < lit.args.size() && fits; ++k)
+          fits = lit.args[k].kind == Term::Kind::Param &&
+                 ctx.domain.isSubtype(set.objects[g.args[k]].type,
+                                      decl.params[lit.args[k].param].type.object_type);
+        if (fits) return true;
+      }
+    return false;
+  }
+
+  // Safe-model learning keeps every literal that held at the start of every focus trial; drop
+  // those the rest of pre implies in every state the world has been seen in (Clear(x) when
+  // Holding(r, x) is required, InReach(r, x) when x rests on a reached s). Literals of a kind the
+  // author's init never states go first, then the rest; deleted atoms always stay (del ⊆ pre).
+  ActionModel withoutImpliedPreconditions(const GroundingContext& ctx, std::uint32_t schema,
+                                          ActionModel m) const {
+    const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
+    std::vector<std::pair<int, std::size_t>> order;  // (group, index in pre)
+    for (std::size_t i = 0; i < m.pre.size(); ++i) {
+      const Literal& l = m.pre[i];
+      if (l.negated || contains(m.del, l)) continue;
+      int group = !ctx.declared[l.predicate] ? 1 : declaredKind(ctx, decl, l) ? 2 : 0;
+      order.push_back({group, i});
+    }
+    std::stable_sort(order.begin(), order.end());
+    std::vector<bool> dropped(m.pre.size(), false);
+    const std::size_t recent = ctx.pool.size() > 300 ? ctx.pool.size() - 300 : 0;
+    for (const auto& [group, i] : order) {
+      std::vector<Literal> rest;
+      for (std::size_t j = 0; j < m.pre.size(); ++j)
+        if (j != i && !dropped[j]) rest.push_back(m.pre[j]);
+      bool implied = true, witnessed = false;
+      for (std::size_t p = 0; p < ctx.pool.size() && implied; ++p) {
+        if (p >= 1 && p < recent) continue;  // the init and the most recent states
+        const PoolState& ps = ctx.pool[p];
+        const model::TaskSet& set = ctx.taskSet(ps.task_set);
+        for (const std::vector<ObjectIndex>& b : bindings(ctx.domain, set, decl)) {
+          if (!holdsUnder(ctx.domain, set, ps.state, rest, b)) continue;
+          witnessed = true;
+          if (!holdsUnder(ctx.domain, set, ps.state, {m.pre[i]}, b)) {
+            implied = false;
+            break;
+          }
+        }
+      }
+      if (implied && witnessed) dropped[i] = true;
+    }
+    std::vector<Literal> kept;
+    for (std::size_t j = 0; j < m.pre.size(); ++j)
+      if (!dropped[j]) kept.push_back(m.pre[j]);
+    m.pre = std::move(kept);
+    return m;
   }
 
   std::size_t proposeFromEvidence(GroundingContext& ctx, std::uint32_t schema, bool blind) {
@@ -217,14 +280,17 @@ class ContextualProposer : public ModelProposer {
       if (!seen) continue;
       if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
     }
-    // Then experiments: each candidate schema from starts where the literal is false.
-    std::size_t proposed = 0;
+    // Then experiments: the first few candidate schemas from starts where the literal is false.
+    std::size_t proposed = 0, tried = 0;
     for (const Option& o : options) {
-      if (budget < kTargetedTrials || ctx.stopRequested()) break;
+      if (budget < kTargetedTrials || ctx.stopRequested() || tried >= 2) break;
       SchemaState& s = ctx.schemas[o.schema];
       if (contains(s.required_add, o.lifted)) continue;
-      // A written precondition that requires the literal: this action cannot be what adds it.
+      // An action whose precondition requires the literal is not what adds it; one whose model
+      // adds it already is not what is missing (the failure is elsewhere).
       if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
+      if (const ActionModel* m = currentModel(ctx, o.schema))
+        if (contains(m->pre, o.lifted) || contains(m->add, o.lifted)) continue;
       Literal absent = o.lifted;
       absent.negated = true;
       std::vector<Literal> holds{absent};
@@ -232,6 +298,7 @@ class ContextualProposer : public ModelProposer {
         for (const Literal& l : s.schema.given().pre) holds.push_back(l);
       budget -= probe(ctx, o.schema, kTargetedTrials, holds, o.partial,
                       "achieve " + ctx.domain.toString(needed, set));
+      ++tried;
       std::optional<std::size_t> index = indexOf(s.space, o.lifted);
       bool seen = false;
       for (const LiftedTrial& t : ctx.lifted(o.schema))
@@ -331,6 +398,7 @@ class ContextualProposer : public ModelProposer {
     std::vector<GroundLiteral> needed;
     for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
     for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);
+    for (const GroundLiteral& g : f.context.impossible_goals) needed.push_back(g);
     for (const GroundLiteral& g : needed) {
       if (g.negated) continue;
       proposed += seekAchiever(ctx, f.task_set, g, budget);

@@ -80,10 +80,26 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
         }
     }
   }
+  // A delete must not contradict what the consistent trials kept: a pattern whose `_` also
+  // matches an atom that stayed true (InReach(_, x) when the holding arm still reaches x) says
+  // more than the language can, and is left out.
+  auto contradicted = [&](const Literal& pattern) {
+    for (const JudgedTrial& j : judged) {
+      if (!j.verdict.consistent) continue;
+      const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+      std::vector<Atom> adds = groundClause(ctx.domain, set, model.add, j.record->binding,
+                                            j.record->result.end);
+      for (const Atom& a : j.record->result.end.atoms())
+        if (matches(pattern, a, j.record->binding, ctx.domain, set) &&
+            !std::binary_search(adds.begin(), adds.end(), a))
+          return true;
+    }
+    return false;
+  };
   std::vector<StaleBelief> out;
   for (auto& [key, c] : counts) {
     if (c.deleted < 2 || c.deleted * 10 < c.opportunities * 6) continue;
-    if (contains(model.del, c.pattern)) continue;
+    if (contains(model.del, c.pattern) || contradicted(c.pattern)) continue;
     out.push_back({c.pattern, c.deleted, c.opportunities, c.example});
   }
   return out;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "compiler/ground/cache.h"
@@ -82,21 +83,37 @@ void senseInitialStates(GroundingContext& ctx) {
     auto relevant = [&](model::PredicateId p) { return ctx.vocabulary[p]; };
     State sensed = result.start.filtered(relevant);
     State wanted = declared.filtered([&](model::PredicateId p) { return ctx.observable[p] && ctx.vocabulary[p]; });
-    for (const Atom& a : wanted.atoms())
-      if (!sensed.holds(a))
-        ctx.notes.push_back("task set " + name + ": init declares " + atomText(ctx.domain, set, a) +
-                            ", but the world senses it false");
-    for (const Atom& a : sensed.atoms())
-      if (!wanted.holds(a))
-        ctx.notes.push_back("task set " + name + ": the world senses " + atomText(ctx.domain, set, a) +
-                            ", which init does not declare");
-    // What the author does not mention, the world says: those atoms complete the init.
-    std::vector<bool> mentioned(ctx.domain.predicates.size(), false);
-    for (const model::GroundLiteral& l : set.init) mentioned[l.predicate] = true;
+    // What the author does not mention, the world says: atoms of a kind the init never states
+    // (a predicate it does not use, or one it uses only over other types of objects, such as
+    // InReach over tables but not over the cups on them) complete the init as sensed.
+    std::set<std::vector<model::TypeId>> kinds;  // predicate, then the objects' types
+    auto kindOf = [&](const Atom& a) {
+      std::vector<model::TypeId> k{a.predicate};
+      for (model::ObjectIndex o : a.args) k.push_back(set.objects[o].type);
+      return k;
+    };
+    for (const model::GroundLiteral& l : set.init)
+      if (!l.negated) kinds.insert(kindOf(toAtom(l)));
+    std::vector<bool> in_goal(ctx.domain.predicates.size(), false);
     for (const model::Task& task : set.tasks)
-      for (const model::GroundLiteral& l : task.goal) mentioned[l.predicate] = true;
+      for (const model::GroundLiteral& l : task.goal) in_goal[l.predicate] = true;
+    auto list = [&](const std::vector<std::string>& atoms, const std::string& what) {
+      if (atoms.empty()) return;
+      std::string text;
+      for (std::size_t i = 0; i < atoms.size() && i < 4; ++i) text += (i ? ", " : "") + atoms[i];
+      if (atoms.size() > 4) text += " and " + std::to_string(atoms.size() - 4) + " more";
+      ctx.notes.push_back("task set " + name + ": " + what + ": " + text);
+    };
+    std::vector<std::string> missing, extra;
+    for (const Atom& a : wanted.atoms())
+      if (!sensed.holds(a)) missing.push_back(atomText(ctx.domain, set, a));
+    for (const Atom& a : sensed.atoms())
+      if (!wanted.holds(a) && kinds.count(kindOf(a)))
+        extra.push_back(atomText(ctx.domain, set, a));
+    list(missing, "init declares atoms the world senses false");
+    list(extra, "the world senses atoms init does not declare (planning keeps the declared init)");
     for (const Atom& a : result.start.atoms())
-      if (ctx.observable[a.predicate] && !mentioned[a.predicate] && !ctx.declared[a.predicate])
+      if (ctx.observable[a.predicate] && !in_goal[a.predicate] && !kinds.count(kindOf(a)))
         ctx.sensed_init[t].push_back(a);
     for (const Atom& a : ctx.sensed_init[t]) ctx.domain.task_sets[t].init.push_back(toLiteral(a));
     // Trials start from the initial state as sensed (a complete arrangement), not as declared.
@@ -298,6 +315,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
       a.status = s.infeasible ? ActionStatus::Infeasible : ActionStatus::Unverified;
       if (s.candidate) a.model = *s.candidate;
       else if (!s.schema.hasHoles()) a.model = s.schema.given();
+      a.stats = statsOf(ctx, i, a.model, model::kNone);
     }
     for (model::PolicyId p : s.schema.decl.policies)
       a.per_policy.push_back({ctx.domain.nameOf(ctx.domain.policies[p].name),

@@ -70,10 +70,10 @@ std::string GroundingContext::text(std::uint32_t schema, const ActionModel& mode
 }
 
 void GroundingContext::addPool(std::uint32_t task_set, const State& state, std::string origin,
-                               bool sensed) {
+                               bool sensed, std::vector<Atom> made_true) {
   for (const PoolState& p : pool)
     if (p.task_set == task_set && p.state == state) return;
-  pool.push_back(PoolState{task_set, state, std::move(origin), sensed});
+  pool.push_back(PoolState{task_set, state, std::move(origin), sensed, std::move(made_true)});
 }
 
 void GroundingContext::noteVocabulary(const TrialRecord& record) {
@@ -141,8 +141,11 @@ std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& pla
       noteVocabulary(stored);
       addPool(stored.task_set, stored.result.start, "start of trial " + std::to_string(stored.id),
               true);
+      std::vector<Atom> made_true;
+      for (const Atom& a : stored.result.end.atoms())
+        if (!stored.result.start.holds(a) && vocabulary[a.predicate]) made_true.push_back(a);
       addPool(stored.task_set, stored.result.end, "end of trial " + std::to_string(stored.id),
-              true);
+              true, std::move(made_true));
     }
   }
   report("sample", plans.empty() ? "" : plans.front().purpose);

@@ -60,6 +60,7 @@ struct PoolState {
   State state;
   std::string origin;  // "init", "end of trial 12"
   bool sensed = false; // from a trial (all sensable atoms) rather than declared
+  std::vector<Atom> made_true;  // the end of a trial: what its policy made true (new situations)
 };
 
 class GroundingContext {
@@ -103,7 +104,8 @@ class GroundingContext {
   void refresh(std::uint32_t schema);  // recompute the literal space after a vocabulary change
   // Replaces a derived schema's declaration (extra parameter); its trials are rebound.
   void extend(std::uint32_t schema, const Pattern& pattern, bool added);
-  void addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed);
+  void addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed,
+               std::vector<Atom> made_true = {});
 
   bool stopRequested() const;  // Ctrl-C or budget
   std::string stopReason() const;

@@ -35,6 +35,9 @@ std::vector<bool> situation(const model::Domain& domain, const model::TaskSet& s
 struct Candidate {
   Start start;
   std::size_t tried = 0;   // earlier trials from the same situation
+  // Atoms another action just made true that the binding names: a situation some action
+  // created is where this one is likely to do something (Holding(r, src) before a pour).
+  std::size_t relevance = 0;
   std::size_t richness = 0;  // literals of the schema that hold: a binding that names the
                              // objects the state relates (x's own support) says more
   std::uint64_t tie = 0;   // random tie-break
@@ -90,6 +93,10 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       auto it = tried.find({p.task_set, key});
       c.tried = it == tried.end() ? 0 : it->second;
       c.richness = static_cast<std::size_t>(std::count(key.begin(), key.end(), true));
+      for (const Atom& a : p.made_true)
+        c.relevance += std::all_of(a.args.begin(), a.args.end(), [&](ObjectIndex o) {
+          return std::find(b.begin(), b.end(), o) != b.end();
+        });
       c.tie = tie(rng);
       pooled.push_back(std::move(c));
     }
@@ -97,6 +104,7 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
   // One candidate per situation (the least tried first, then the richest).
   std::sort(pooled.begin(), pooled.end(), [](const Candidate& a, const Candidate& b) {
     if (a.tried != b.tried) return a.tried < b.tried;
+    if (a.relevance != b.relevance) return a.relevance > b.relevance;
     if (a.richness != b.richness) return a.richness > b.richness;
     return a.tie < b.tie;
   });
@@ -162,6 +170,10 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       const Candidate &a = from[i], &b = from[*best];
       if (a.tried != b.tried) {
         if (a.tried < b.tried) best = i;
+        continue;
+      }
+      if (a.relevance != b.relevance) {
+        if (a.relevance > b.relevance) best = i;
         continue;
       }
       std::size_t na = novelty(a), nb = novelty(b);

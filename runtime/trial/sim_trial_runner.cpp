@@ -122,19 +122,22 @@ class Arranger {
       order.push_back(x);
     };
     for (const auto& [x, s] : a.support) visit(x);
-    // First lift everything that moves out of the way: an object is set down only on a clear top.
     for (BodyIndex x : order) {
-      BodyIndex s = a.support.at(x);
+      auto support = a.support.find(x);
+      if (support == a.support.end()) continue;  // a support the arrangement does not move
+      BodyIndex s = support->second;
       if (restingOn(x, s)) continue;
       if (world_.role(s) == model::BodyRole::Object) {
         if (!ctx.placeOn(x, s)) return fail(ctx, problem);
         continue;
       }
+      // Well inside the reach annulus, where a top-down grasp and a placement above a stack
+      // both have joint-limit-respecting solutions.
       auto in_reach = [&](const Eigen::Vector3d& c) {
         for (BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
           Eigen::Vector3d base = world_.basePose(r).translation();
           double dist = std::hypot(base.x() - c.x(), base.y() - c.y());
-          if (dist >= tolerances_.reach_min + 0.1 && dist <= tolerances_.reach_max - 0.1) return true;
+          if (dist >= tolerances_.reach_min + 0.15 && dist <= tolerances_.reach_max - 0.18) return true;
         }
         return world_.bodies(model::BodyRole::Robot).empty();
       };
@@ -265,6 +268,30 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
     ro.seed = rng();
     ro.settle_time = options.settle_before;
     realized = sense::realizeState(*world, sensor, wanted, ro);
+  }
+  if (!realized.ok && !request.randomize_others) {
+    // A closed start the set-up cannot reproduce exactly (reach of an object in the hand depends
+    // on the arm's pose, which a state does not record): reproduce the arrangement — what rests
+    // on what, what is in which hand — and the declared predicates; the sensed start says what
+    // held.
+    std::vector<GroundLiteral> arrangement;
+    for (const GroundLiteral& l : wanted) {
+      bool closed = std::find(request.closed.begin(), request.closed.end(), l.predicate) !=
+                    request.closed.end();
+      if (closed || l.predicate == resting_on || l.predicate == grasped) arrangement.push_back(l);
+    }
+    world->restore(fresh);
+    Arranger arranger(domain, set, *world, *this, rng);
+    std::set<BodyIndex> keep_clear, keep_empty;
+    Arrangement placed = arranger.fixed(arrangement, keep_clear, keep_empty);
+    std::string problem;
+    if (arranger.apply(placed, problem)) {
+      sense::RealizeOptions ro;
+      ro.seed = rng();
+      ro.settle_time = options.settle_before;
+      sense::RealizeResult relaxed = sense::realizeState(*world, sensor, arrangement, ro);
+      if (relaxed.ok) realized = relaxed;
+    }
   }
   if (!realized.ok) {
     result.problems = realized.problems;

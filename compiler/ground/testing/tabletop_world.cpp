@@ -1,35 +1,12 @@
 #include "compiler/ground/testing/tabletop_world.h"
 
 #include <algorithm>
-#include <functional>
+
+#include "compiler/ground/testing/tabletop_model.h"
 
 namespace btgc::ground::testing {
 
 using model::kNone;
-using model::ObjectIndex;
-using model::PredicateId;
-
-// Where one object is: nowhere (not movable), on a support, inside a container, or in hands.
-struct Place {
-  enum class Kind : std::uint8_t { None, On, In, Held } kind = Kind::None;
-  ObjectIndex where = kNone;          // On: the support; In: the container
-  std::vector<ObjectIndex> holders;   // Held: the arms, sorted
-};
-
-struct TabletopWorld::Arrangement {
-  std::vector<Place> place;  // per object
-  std::vector<bool> open;    // per object (containers)
-};
-
-struct TabletopWorld::Vocabulary {
-  PredicateId on = kNone, holding = kNone, hand_empty = kNone, clear = kNone, is_open = kNone,
-              is_closed = kNone, in = kNone, in_reach = kNone;
-  struct Roles {
-    std::vector<bool> movable, support, arm, container, unlimited, heavy;
-    std::set<std::pair<ObjectIndex, ObjectIndex>> out_of_reach;
-  };
-  std::vector<Roles> roles;  // per task set
-};
 
 namespace {
 
@@ -51,37 +28,54 @@ TabletopWorld::TabletopWorld(const model::Domain& domain, TabletopRules rules)
   v.holding = find("Holding");
   v.hand_empty = find("HandEmpty");
   v.clear = find("Clear");
-  v.is_open = find("IsOpen");
-  v.is_closed = find("IsClosed");
   v.in = find("In");
   v.in_reach = find("InReach");
+  v.is_open = find("IsOpen");
+  v.is_closed = find("IsClosed");
+  v.switched_on = find("IsSwitchedOn");
+  v.switched_off = find("IsSwitchedOff");
+  v.full = find("IsFull");
+  v.half = find("IsHalfFull");
+  v.empty = find("IsEmpty");
+  v.mobile = domain.findPolicy("navigate_to").has_value();
+  std::optional<model::TypeId> bin = domain.findType("bin");
   for (const model::TaskSet& set : domain.task_sets) {
     Vocabulary::Roles r;
     const std::size_t n = set.objects.size();
-    r.movable.assign(n, false);
-    r.support.assign(n, false);
-    r.arm.assign(n, false);
-    r.container.assign(n, false);
-    r.unlimited.assign(n, false);
-    r.heavy.assign(n, false);
+    for (auto* role : {&r.movable, &r.support, &r.arm, &r.door, &r.switchable, &r.vessel, &r.bin,
+                       &r.unlimited, &r.heavy})
+      role->assign(n, false);
+    r.default_reach.assign(n, {});
     for (ObjectIndex o = 0; o < n; ++o) {
+      auto is = [&](PredicateId p, std::size_t i) { return ofType(domain, set, o, paramType(domain, p, i)); };
+      r.arm[o] = is(v.holding, 0) || is(v.hand_empty, 0);
+      if (r.arm[o]) continue;
+      r.movable[o] = is(v.on, 0) || is(v.holding, 1);
+      r.support[o] = is(v.on, 1) || is(v.in, 1);
+      r.door[o] = is(v.is_open, 0) || is(v.is_closed, 0);
+      r.switchable[o] = is(v.switched_on, 0) || is(v.switched_off, 0);
+      r.vessel[o] = is(v.full, 0) || is(v.half, 0) || is(v.empty, 0);
+      r.bin[o] = bin && domain.isSubtype(set.objects[o].type, *bin);
       const std::string& name = domain.nameOf(set.objects[o].name);
-      r.movable[o] = ofType(domain, set, o, paramType(domain, v.on, 0)) ||
-                     ofType(domain, set, o, paramType(domain, v.holding, 1));
-      r.support[o] = ofType(domain, set, o, paramType(domain, v.on, 1));
-      r.arm[o] = ofType(domain, set, o, paramType(domain, v.holding, 0)) ||
-                 ofType(domain, set, o, paramType(domain, v.hand_empty, 0));
-      r.container[o] = ofType(domain, set, o, paramType(domain, v.in, 1)) ||
-                       ofType(domain, set, o, paramType(domain, v.is_open, 0));
-      r.heavy[o] = rules_.heavy.count(name) > 0;
-      if (!rules_.unlimited.empty()) {
-        r.unlimited[o] = rules_.unlimited.count(name) > 0;
-      } else if (set.scene != kNone && set.objects[o].scene_body != kNone) {
-        const model::SceneBody& body = domain.scenes[set.scene].bodies[set.objects[o].scene_body];
-        r.unlimited[o] = body.role == model::BodyRole::Fixture &&
-                         body.shape.kind == model::Shape::Kind::Box;
-      }
-      if (r.arm[o]) r.movable[o] = r.support[o] = false;
+      const model::SceneBody* body = nullptr;
+      if (set.scene != kNone && set.objects[o].scene_body != kNone)
+        body = &domain.scenes[set.scene].bodies[set.objects[o].scene_body];
+      if (!rules_.unlimited.empty()) r.unlimited[o] = rules_.unlimited.count(name) > 0;
+      else if (body) r.unlimited[o] = body->role == model::BodyRole::Fixture &&
+                                      body->shape.kind == model::Shape::Kind::Box;
+      else r.unlimited[o] = !r.movable[o];
+      if (!rules_.heavy.empty()) r.heavy[o] = rules_.heavy.count(name) > 0;
+      else r.heavy[o] = r.bin[o] || (body && body->mass > 3.0);
+    }
+    // What each arm reaches: the fixtures the task set's init says it reaches, else all of them.
+    for (ObjectIndex a = 0; a < n; ++a) {
+      if (!r.arm[a]) continue;
+      for (const model::GroundLiteral& l : set.init)
+        if (l.predicate == v.in_reach && !l.negated && l.args[0] == a && !r.movable[l.args[1]])
+          r.default_reach[a].insert(l.args[1]);
+      if (r.default_reach[a].empty())
+        for (ObjectIndex o = 0; o < n; ++o)
+          if (!r.arm[o] && !r.movable[o]) r.default_reach[a].insert(o);
     }
     for (const auto& [arm, object] : rules_.out_of_reach) {
       auto a = set.findObject(domain.symbols.find(arm));
@@ -96,130 +90,136 @@ TabletopWorld::~TabletopWorld() = default;
 
 bool TabletopWorld::senses(PredicateId p) const {
   const Vocabulary& v = *vocabulary_;
-  return p != kNone && (p == v.on || p == v.holding || p == v.hand_empty || p == v.clear ||
-                        p == v.is_open || p == v.is_closed || p == v.in || p == v.in_reach);
+  for (PredicateId q : {v.on, v.holding, v.hand_empty, v.clear, v.in, v.in_reach, v.is_open,
+                        v.is_closed, v.switched_on, v.switched_off, v.full, v.half, v.empty})
+    if (q != kNone && q == p) return true;
+  return false;
 }
 
-using Arrangement = TabletopWorld::Arrangement;
+// ---------------------------------------------------------------------------------------------
+// TabletopModel
+
+std::vector<ObjectIndex> TabletopModel::onTop(const Arrangement& w, ObjectIndex s) const {
+  std::vector<ObjectIndex> out;
+  for (ObjectIndex x = 0; x < size(); ++x)
+    if (w.place[x].kind == Place::Kind::On && w.place[x].where == s) out.push_back(x);
+  return out;
+}
+
+bool TabletopModel::holds(const Arrangement& w, ObjectIndex arm, ObjectIndex x) const {
+  const Place& p = w.place[x];
+  return p.kind == Place::Kind::Held && std::count(p.holders.begin(), p.holders.end(), arm) > 0;
+}
+
+bool TabletopModel::handEmpty(const Arrangement& w, ObjectIndex arm) const {
+  for (ObjectIndex x = 0; x < size(); ++x)
+    if (holds(w, arm, x)) return false;
+  return true;
+}
+
+bool TabletopModel::wouldCycle(const Arrangement& w, ObjectIndex x, ObjectIndex s) const {
+  for (ObjectIndex at = s, guard = 0; at != kNone && guard <= size(); ++guard) {
+    if (at == x) return true;
+    const Place& p = w.place[at];
+    at = (p.kind == Place::Kind::On || p.kind == Place::Kind::In) ? p.where : kNone;
+  }
+  return false;
+}
+
+bool TabletopModel::reaches(const Arrangement& w, ObjectIndex arm, ObjectIndex o) const {
+  if (r_.out_of_reach.count({arm, o})) return false;
+  for (std::size_t guard = 0; guard <= size(); ++guard) {
+    const Place& p = w.place[o];
+    if (p.kind == Place::Kind::Held) return holds(w, arm, o);
+    if (p.kind == Place::Kind::None) return w.reach[arm].count(o) > 0;
+    o = p.where;
+    if (r_.out_of_reach.count({arm, o})) return false;
+  }
+  return false;
+}
+
+Arrangement TabletopModel::empty() const {
+  Arrangement w;
+  w.place.assign(size(), Place{});
+  w.open.assign(size(), false);
+  w.on.assign(size(), false);
+  w.level.assign(size(), 0);
+  w.reach = r_.default_reach;
+  return w;
+}
+
+bool TabletopModel::fits(PredicateId p, const std::vector<ObjectIndex>& args) const {
+  const model::Predicate& pred = d_.predicates[p];
+  for (std::size_t i = 0; i < args.size(); ++i)
+    if (!d_.isSubtype(set_.objects[args[i]].type, pred.params[i].type.object_type)) return false;
+  return true;
+}
+
+State TabletopModel::encode(const Arrangement& w) const {
+  std::vector<Atom> atoms;
+  auto add = [&](PredicateId p, std::vector<ObjectIndex> args) {
+    if (p != kNone && fits(p, args)) atoms.push_back(Atom{p, std::move(args)});
+  };
+  for (ObjectIndex x = 0; x < size(); ++x) {
+    const Place& p = w.place[x];
+    if (p.kind == Place::Kind::On) add(v_.on, {x, p.where});
+    if (p.kind == Place::Kind::In) add(v_.in, {x, p.where});
+    if (p.kind == Place::Kind::Held)
+      for (ObjectIndex arm : p.holders) add(v_.holding, {arm, x});
+    if (isArm(x)) {
+      if (handEmpty(w, x)) add(v_.hand_empty, {x});
+      if (v_.in_reach != kNone)
+        for (ObjectIndex o = 0; o < size(); ++o)
+          if (!isArm(o) && reaches(w, x, o)) add(v_.in_reach, {x, o});
+      continue;
+    }
+    if (isSupport(x) && clear(w, x)) add(v_.clear, {x});
+    if (hasDoor(x)) add(w.open[x] ? v_.is_open : v_.is_closed, {x});
+    if (isSwitchable(x)) add(w.on[x] ? v_.switched_on : v_.switched_off, {x});
+    if (isVessel(x)) add(w.level[x] == 2 ? v_.full : w.level[x] == 1 ? v_.half : v_.empty, {x});
+  }
+  return State(std::move(atoms));
+}
+
+std::optional<Arrangement> TabletopModel::decode(const State& s) const {
+  Arrangement w = empty();
+  std::vector<bool> level_known(size(), false);
+  std::vector<std::set<ObjectIndex>> reach(size());
+  for (const Atom& a : s.atoms()) {
+    const PredicateId p = a.predicate;
+    if (p == v_.on || p == v_.in) {
+      ObjectIndex x = a.args[0];
+      if (w.place[x].kind != Place::Kind::None) return std::nullopt;
+      w.place[x] = Place{p == v_.on ? Place::Kind::On : Place::Kind::In, a.args[1], {}};
+    } else if (p == v_.holding) {
+      ObjectIndex x = a.args[1];
+      if (w.place[x].kind != Place::Kind::None && w.place[x].kind != Place::Kind::Held)
+        return std::nullopt;
+      w.place[x].kind = Place::Kind::Held;
+      w.place[x].holders.push_back(a.args[0]);
+      std::sort(w.place[x].holders.begin(), w.place[x].holders.end());
+    } else if (p == v_.is_open) {
+      w.open[a.args[0]] = true;
+    } else if (p == v_.switched_on) {
+      w.on[a.args[0]] = true;
+    } else if (p == v_.full || p == v_.half || p == v_.empty) {
+      w.level[a.args[0]] = p == v_.full ? 2 : p == v_.half ? 1 : 0;
+      level_known[a.args[0]] = true;
+    } else if (p == v_.in_reach && !isMovable(a.args[1])) {
+      reach[a.args[0]].insert(a.args[1]);
+    }
+  }
+  for (ObjectIndex x = 0; x < size(); ++x) {
+    if (isMovable(x) && w.place[x].kind == Place::Kind::None) return std::nullopt;
+    if (isVessel(x) && !level_known[x]) return std::nullopt;
+    // Only a mobile base goes elsewhere; a fixed arm reaches what it always reaches.
+    if (isArm(x) && isMobile() && v_.in_reach != kNone) w.reach[x] = reach[x];
+  }
+  return w;
+}
 
 // ---------------------------------------------------------------------------------------------
-// The encoder/decoder and the policies need the vocabulary and the task set's roles together.
-class TabletopModel {
- public:
-  using Roles = TabletopWorld::Vocabulary;
-
-  TabletopModel(const model::Domain& d, const model::TaskSet& set,
-                const TabletopWorld::Vocabulary& v, std::size_t set_index)
-      : d_(d), set_(set), v_(v), r_(v.roles[set_index]) {}
-
-  std::size_t size() const { return set_.objects.size(); }
-
-  std::vector<ObjectIndex> onTop(const Arrangement& w, ObjectIndex s) const {
-    std::vector<ObjectIndex> out;
-    for (ObjectIndex x = 0; x < size(); ++x)
-      if (w.place[x].kind == Place::Kind::On && w.place[x].where == s) out.push_back(x);
-    return out;
-  }
-  std::vector<ObjectIndex> heldBy(const Arrangement& w, ObjectIndex arm) const {
-    std::vector<ObjectIndex> out;
-    for (ObjectIndex x = 0; x < size(); ++x)
-      if (w.place[x].kind == Place::Kind::Held &&
-          std::count(w.place[x].holders.begin(), w.place[x].holders.end(), arm))
-        out.push_back(x);
-    return out;
-  }
-  bool clear(const Arrangement& w, ObjectIndex s) const { return onTop(w, s).empty(); }
-  bool handEmpty(const Arrangement& w, ObjectIndex arm) const { return heldBy(w, arm).empty(); }
-  bool inReach(ObjectIndex arm, ObjectIndex x) const {
-    return r_.out_of_reach.count({arm, x}) == 0;
-  }
-  bool isArm(ObjectIndex o) const { return r_.arm[o]; }
-  bool isMovable(ObjectIndex o) const { return r_.movable[o]; }
-  bool isSupport(ObjectIndex o) const { return r_.support[o]; }
-  bool isContainer(ObjectIndex o) const { return r_.container[o]; }
-  bool isHeavy(ObjectIndex o) const { return r_.heavy[o]; }
-  bool hasRoom(const Arrangement& w, ObjectIndex s) const { return r_.unlimited[s] || clear(w, s); }
-  // Whether putting x on s would make x (indirectly) support itself.
-  bool wouldCycle(const Arrangement& w, ObjectIndex x, ObjectIndex s) const {
-    for (ObjectIndex at = s; at != kNone;) {
-      if (at == x) return true;
-      const Place& p = w.place[at];
-      at = (p.kind == Place::Kind::On || p.kind == Place::Kind::In) ? p.where : kNone;
-    }
-    return false;
-  }
-
-  State encode(const Arrangement& w) const {
-    std::vector<Atom> atoms;
-    auto add = [&](PredicateId p, std::vector<ObjectIndex> args) {
-      if (p != kNone && fits(p, args)) atoms.push_back(Atom{p, std::move(args)});
-    };
-    for (ObjectIndex x = 0; x < size(); ++x) {
-      const Place& p = w.place[x];
-      if (p.kind == Place::Kind::On) add(v_.on, {x, p.where});
-      if (p.kind == Place::Kind::In) add(v_.in, {x, p.where});
-      if (p.kind == Place::Kind::Held)
-        for (ObjectIndex arm : p.holders) add(v_.holding, {arm, x});
-      if (isArm(x) && handEmpty(w, x)) add(v_.hand_empty, {x});
-      if (isSupport(x) && clear(w, x)) add(v_.clear, {x});
-      if (isContainer(x)) {
-        if (w.open[x]) add(v_.is_open, {x});
-        else add(v_.is_closed, {x});
-      }
-    }
-    if (v_.in_reach != kNone)
-      for (ObjectIndex arm = 0; arm < size(); ++arm)
-        if (isArm(arm))
-          for (ObjectIndex x = 0; x < size(); ++x)
-            if (!isArm(x) && inReach(arm, x)) add(v_.in_reach, {arm, x});
-    return State(std::move(atoms));
-  }
-
-  // The arrangement a state describes; nullopt when the state is not one (an object in two
-  // places, a movable object nowhere).
-  std::optional<Arrangement> decode(const State& s) const {
-    Arrangement w = empty();
-    for (const Atom& a : s.atoms()) {
-      if (a.predicate == v_.on || a.predicate == v_.in) {
-        ObjectIndex x = a.args[0];
-        if (w.place[x].kind != Place::Kind::None) return std::nullopt;
-        w.place[x].kind = a.predicate == v_.on ? Place::Kind::On : Place::Kind::In;
-        w.place[x].where = a.args[1];
-      } else if (a.predicate == v_.holding) {
-        ObjectIndex x = a.args[1];
-        if (w.place[x].kind != Place::Kind::None && w.place[x].kind != Place::Kind::Held)
-          return std::nullopt;
-        w.place[x].kind = Place::Kind::Held;
-        w.place[x].holders.push_back(a.args[0]);
-      } else if (a.predicate == v_.is_open) {
-        w.open[a.args[0]] = true;
-      }
-    }
-    for (ObjectIndex x = 0; x < size(); ++x)
-      if (isMovable(x) && w.place[x].kind == Place::Kind::None) return std::nullopt;
-    return w;
-  }
-
-  Arrangement empty() const {
-    Arrangement w;
-    w.place.assign(size(), Place{});
-    w.open.assign(size(), false);
-    return w;
-  }
-
- private:
-  bool fits(PredicateId p, const std::vector<ObjectIndex>& args) const {
-    const model::Predicate& pred = d_.predicates[p];
-    for (std::size_t i = 0; i < args.size(); ++i)
-      if (!d_.isSubtype(set_.objects[args[i]].type, pred.params[i].type.object_type)) return false;
-    return true;
-  }
-
-  const model::Domain& d_;
-  const model::TaskSet& set_;
-  const TabletopWorld::Vocabulary& v_;
-  const TabletopWorld::Vocabulary::Roles& r_;
-};
+// Set-up
 
 namespace {
 
@@ -228,8 +228,14 @@ const T& pick(const std::vector<T>& options, std::mt19937_64& rng) {
   return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng)];
 }
 
-// Places every movable object that `w` leaves nowhere, at random, respecting room and cycles.
-bool randomizeRest(const TabletopModel& m, Arrangement& w, std::mt19937_64& rng) {
+bool coin(std::mt19937_64& rng, int one_in) {
+  return std::uniform_int_distribution<int>(0, one_in - 1)(rng) == 0;
+}
+
+// Places every movable object `w` leaves nowhere at random, and draws the other state at random
+// where `fixed` does not decide it.
+bool randomizeRest(const TabletopModel& m, Arrangement& w, const std::vector<bool>& fixed_switch,
+                   std::mt19937_64& rng) {
   std::vector<ObjectIndex> order;
   for (ObjectIndex x = 0; x < m.size(); ++x)
     if (m.isMovable(x) && w.place[x].kind == Place::Kind::None) order.push_back(x);
@@ -239,13 +245,12 @@ bool randomizeRest(const TabletopModel& m, Arrangement& w, std::mt19937_64& rng)
     for (ObjectIndex s = 0; s < m.size(); ++s) {
       if (s == x || !m.isSupport(s) || m.wouldCycle(w, x, s)) continue;
       if (w.place[s].kind == Place::Kind::Held) continue;  // nothing rests on a held object
-      if (!m.hasRoom(w, s)) continue;
-      options.push_back(Place{Place::Kind::On, s, {}});
-      if (m.isContainer(s)) options.push_back(Place{Place::Kind::In, s, {}});
+      if (m.isReceptacle(s)) options.push_back(Place{Place::Kind::In, s, {}});
+      if (m.hasRoom(w, s)) options.push_back(Place{Place::Kind::On, s, {}});
     }
     for (ObjectIndex arm = 0; arm < m.size(); ++arm)
-      if (m.isArm(arm) && m.handEmpty(w, arm) && m.clear(w, x) && std::uniform_int_distribution<int>(0, 3)(rng) == 0)
-        options.push_back(Place{Place::Kind::Held, kNone, {arm}});
+      if (m.isArm(arm) && m.handEmpty(w, arm) && m.clear(w, x) && coin(rng, 4))
+        options.push_back(Place{Place::Kind::Held, model::kNone, {arm}});
     if (options.empty()) return false;
     w.place[x] = pick(options, rng);
   }
@@ -253,13 +258,21 @@ bool randomizeRest(const TabletopModel& m, Arrangement& w, std::mt19937_64& rng)
   for (ObjectIndex x = 0; x < m.size(); ++x) {
     if (w.place[x].kind != Place::Kind::Held) continue;
     for (ObjectIndex arm = 0; arm < m.size(); ++arm)
-      if (m.isArm(arm) && m.handEmpty(w, arm) && std::uniform_int_distribution<int>(0, 2)(rng) == 0) {
+      if (m.isArm(arm) && m.handEmpty(w, arm) && coin(rng, 3)) {
         w.place[x].holders.push_back(arm);
         std::sort(w.place[x].holders.begin(), w.place[x].holders.end());
       }
   }
-  for (ObjectIndex c = 0; c < m.size(); ++c)
-    if (m.isContainer(c) && std::uniform_int_distribution<int>(0, 1)(rng)) w.open[c] = !w.open[c];
+  std::vector<ObjectIndex> fixtures;
+  for (ObjectIndex o = 0; o < m.size(); ++o)
+    if (!m.isArm(o) && !m.isMovable(o)) fixtures.push_back(o);
+  for (ObjectIndex o = 0; o < m.size(); ++o) {
+    if (fixed_switch[o]) continue;
+    if (m.hasDoor(o)) w.open[o] = coin(rng, 2);
+    if (m.isSwitchable(o)) w.on[o] = coin(rng, 2);
+    if (m.isVessel(o)) w.level[o] = std::uniform_int_distribution<int>(0, 2)(rng);
+    if (m.isArm(o) && m.isMobile() && !fixtures.empty()) w.reach[o] = {pick(fixtures, rng)};
+  }
   return true;
 }
 
@@ -285,189 +298,63 @@ std::optional<State> TabletopWorld::realize(const TrialRequest& request, std::mt
       return std::nullopt;
     }
     State got = m.encode(*w);
-    auto closed = [&](model::PredicateId p) {
+    auto closed = [&](PredicateId p) {
       return std::find(request.closed.begin(), request.closed.end(), p) != request.closed.end();
     };
     if (got.filtered(closed) != wanted.filtered(closed) || !got.satisfies(sensed)) {
-      problem = "not a physical arrangement: it would sense as " +
-                stateText(domain_, set, got);
+      problem = "not a physical arrangement: it would sense as " + stateText(domain_, set, got);
       return std::nullopt;
     }
     return got;
   }
 
-  // Rejection sampling: the literals that fix a place first, the rest at random.
+  // Rejection sampling: the literals that fix something first, the rest at random.
   for (int attempt = 0; attempt < 400; ++attempt) {
     Arrangement w = m.empty();
+    std::vector<bool> fixed(m.size(), false);
     bool ok = true;
     for (const model::GroundLiteral& lit : sensed) {
+      const PredicateId p = lit.predicate;
+      const ObjectIndex o = lit.args.empty() ? model::kNone : lit.args[0];
+      if (p == v.is_open || p == v.is_closed) {
+        w.open[o] = (p == v.is_open) != lit.negated;
+        fixed[o] = true;
+      } else if (p == v.switched_on || p == v.switched_off) {
+        w.on[o] = (p == v.switched_on) != lit.negated;
+        fixed[o] = true;
+      } else if ((p == v.full || p == v.half || p == v.empty) && !lit.negated) {
+        w.level[o] = p == v.full ? 2 : p == v.half ? 1 : 0;
+        fixed[o] = true;
+      } else if (p == v.in_reach && !lit.negated && m.isMobile() && !m.isMovable(lit.args[1])) {
+        if (!fixed[o]) w.reach[o].clear();
+        w.reach[o].insert(lit.args[1]);
+        fixed[o] = true;
+      }
       if (lit.negated) continue;
-      ObjectIndex x = kNone;
+      ObjectIndex x = model::kNone;
       Place place;
-      if (lit.predicate == v.on) { x = lit.args[0]; place = {Place::Kind::On, lit.args[1], {}}; }
-      if (lit.predicate == v.in) { x = lit.args[0]; place = {Place::Kind::In, lit.args[1], {}}; }
-      if (lit.predicate == v.holding) {
+      if (p == v.on) { x = lit.args[0]; place = {Place::Kind::On, lit.args[1], {}}; }
+      if (p == v.in) { x = lit.args[0]; place = {Place::Kind::In, lit.args[1], {}}; }
+      if (p == v.holding) {
         x = lit.args[1];
-        place = {Place::Kind::Held, kNone, {lit.args[0]}};
+        place = {Place::Kind::Held, model::kNone, {lit.args[0]}};
         if (w.place[x].kind == Place::Kind::Held) {
           place.holders = w.place[x].holders;
           place.holders.push_back(lit.args[0]);
           std::sort(place.holders.begin(), place.holders.end());
         }
       }
-      if (lit.predicate == v.is_open) w.open[lit.args[0]] = true;
-      if (x == kNone) continue;
+      if (x == model::kNone) continue;
       if (w.place[x].kind != Place::Kind::None && w.place[x].kind != place.kind) ok = false;
       w.place[x] = place;
     }
     if (!ok) break;
-    if (!randomizeRest(m, w, rng)) continue;
-    for (const model::GroundLiteral& lit : sensed) {  // literals about open/closed decide it
-      if (lit.predicate == v.is_open) w.open[lit.args[0]] = !lit.negated;
-      if (lit.predicate == v.is_closed) w.open[lit.args[0]] = lit.negated;
-    }
+    if (!randomizeRest(m, w, fixed, rng)) continue;
     State s = m.encode(w);
     if (s.satisfies(sensed)) return s;
   }
   problem = "no arrangement satisfies the start literals";
   return std::nullopt;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Policies: hidden true effects, by template name. Arguments are the template's, in order.
-
-namespace {
-
-struct Run {
-  const TabletopModel& m;
-  Arrangement w;
-  FakeOutcome out;
-
-  bool fail(std::string why, double error = 0.05) {
-    out.succeeded = false;
-    out.failure_reason = std::move(why);
-    out.error = error;
-    return false;
-  }
-  bool grasp(ObjectIndex arm, ObjectIndex x) {
-    if (!m.isArm(arm) || !m.isMovable(x)) return fail("close: nothing to grasp");
-    if (!m.inReach(arm, x)) return fail("reach: no IK solution, the target is out of reach", 0.3);
-    Place& p = w.place[x];
-    if (p.kind == Place::Kind::Held) {
-      if (std::count(p.holders.begin(), p.holders.end(), arm)) return true;
-      if (!m.handEmpty(w, arm)) return fail("close: the hand already holds an object");
-      p.holders.push_back(arm);  // a second hand on the same object
-      std::sort(p.holders.begin(), p.holders.end());
-      return true;
-    }
-    if (!m.handEmpty(w, arm)) return fail("close: the hand already holds an object");
-    if (!m.clear(w, x)) return fail("close: the fingers hit an object on top", 0.03);
-    if (p.kind == Place::Kind::In && !w.open[p.where])
-      return fail("reach: the container is closed", 0.1);
-    if (m.isHeavy(x)) {
-      p = Place{Place::Kind::Held, kNone, {arm}};  // grasped, but it stays where it is
-      return true;
-    }
-    p = Place{Place::Kind::Held, kNone, {arm}};
-    return true;
-  }
-  // The object held by `arm` goes onto s (or onto whatever occupies s).
-  bool place(ObjectIndex arm, ObjectIndex x, ObjectIndex s, bool inside) {
-    Place& p = w.place[x];
-    if (p.kind != Place::Kind::Held || !std::count(p.holders.begin(), p.holders.end(), arm))
-      return true;  // the arm moves and opens an empty hand: nothing changes
-    if (!m.inReach(arm, s)) return fail("reach: no IK solution, the target is out of reach", 0.3);
-    if (m.isHeavy(x) && p.holders.size() < 2)
-      return fail("reach: the joint torques saturate, the object is too heavy for one arm", 0.2);
-    if (s == x || m.wouldCycle(w, x, s)) return fail("reach: cannot place an object on itself");
-    if (inside && m.isContainer(s) && w.open[s]) {
-      p = Place{Place::Kind::In, s, {}};
-      return true;
-    }
-    // On the top of s, or on whatever sits there already.
-    ObjectIndex target = s;
-    while (!m.hasRoom(w, target)) {
-      std::vector<ObjectIndex> top = m.onTop(w, target);
-      target = top.front();
-    }
-    p = Place{Place::Kind::On, target, {}};
-    return true;
-  }
-  bool setOpen(ObjectIndex arm, ObjectIndex c, bool open) {
-    if (!m.isContainer(c)) return fail("pull: no handle");
-    if (!m.handEmpty(w, arm)) return fail("reach: the hand is full, it cannot take the handle");
-    if (!m.inReach(arm, c)) return fail("reach: no IK solution, the target is out of reach", 0.3);
-    w.open[c] = open;
-    return true;
-  }
-};
-
-double hyperError(const TabletopRules& rules, const model::Domain& d, const TrialRequest& r) {
-  if (r.policy == kNone) return 0;
-  const model::PolicyTemplate& policy = d.policies[r.policy];
-  double error = 0;
-  for (const TabletopRules::GoodRange& g : rules.good_ranges) {
-    if (d.nameOf(policy.name) != g.policy) continue;
-    for (std::size_t i = 0; i < policy.hyperparams.size(); ++i) {
-      if (d.nameOf(policy.hyperparams[i].name) != g.param) continue;
-      double value = i < r.hyperparameters.size() ? r.hyperparameters[i]
-                                                   : policy.hyperparams[i].default_value;
-      error += std::max({0.0, g.lo - value, value - g.hi});
-    }
-  }
-  return error;
-}
-
-}  // namespace
-
-FakeOutcome TabletopWorld::execute(const TrialRequest& request, const State& start,
-                                   std::mt19937_64& rng) const {
-  const model::TaskSet& set = domain_.task_sets.at(request.task_set);
-  TabletopModel m(domain_, set, *vocabulary_, request.task_set);
-  std::optional<Arrangement> decoded = m.decode(start);
-  Run run{m, decoded ? *decoded : m.empty(), {}};
-  run.out.end = start;
-  const std::string& name = domain_.nameOf(domain_.policies.at(request.policy).name);
-  const std::vector<ObjectIndex>& a = request.objects;
-  auto arg = [&](std::size_t i) { return i < a.size() ? a[i] : kNone; };
-
-  double miss = hyperError(rules_, domain_, request);
-  if (miss > 0) {
-    run.fail("reach: the hand missed the target by " + std::to_string(miss) + " m", miss);
-    return run.out;
-  }
-  if (rules_.noise > 0 && std::uniform_real_distribution<double>(0, 1)(rng) < rules_.noise) {
-    run.fail("close: the grasp slipped");
-    return run.out;
-  }
-
-  bool ok = true;
-  if (name == "top_grasp" || name == "side_grasp" || name == "grasp") {
-    ok = run.grasp(arg(0), arg(1));
-  } else if (name == "place_on") {
-    ok = run.place(arg(0), arg(1), arg(2), false);
-  } else if (name == "put_in") {
-    ok = run.place(arg(0), arg(1), arg(2), true);
-  } else if (name == "pick_and_place") {
-    ok = run.grasp(arg(0), arg(1)) && run.place(arg(0), arg(1), arg(2), false);
-  } else if (name == "open_container") {
-    ok = run.setOpen(arg(0), arg(1), true);
-  } else if (name == "close_container") {
-    ok = run.setOpen(arg(0), arg(1), false);
-  } else if (name == "carry_together") {  // (r1, r2, x, s): both arms carry x onto s
-    Place& p = run.w.place[arg(2)];
-    bool both = p.kind == Place::Kind::Held &&
-                std::count(p.holders.begin(), p.holders.end(), arg(0)) &&
-                std::count(p.holders.begin(), p.holders.end(), arg(1));
-    if (p.kind == Place::Kind::Held && !both && m.isHeavy(arg(2)))
-      ok = run.fail("reach: the joint torques saturate, the object is too heavy for one arm", 0.2);
-    else if (both)
-      p = Place{Place::Kind::On, arg(3), {}};
-  } else {
-    ok = run.fail("no such policy in the fake world: " + name);
-  }
-  if (ok) run.out.end = m.encode(run.w);
-  return run.out;
 }
 
 }  // namespace btgc::ground::testing

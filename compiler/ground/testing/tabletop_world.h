@@ -1,16 +1,19 @@
-// A symbolic tabletop as the "true world" of FakeTrialRunner: movable objects rest on supports,
-// sit inside containers or are held by arms; Clear, HandEmpty and the like are derived from that,
-// as the simulation's senses derive them from poses. Policies have hidden true effects that
-// follow the physics the paper's defects rely on: placing onto an occupied block leaves the
-// object on the occupant, putting into a closed container leaves it on the lid, an object out of
-// reach cannot be grasped, a heavy object needs two arms, and a hyperparameter outside its
-// working range makes the motion miss.
+// A symbolic household as the "true world" of FakeTrialRunner, standing in for physics: movable
+// objects rest on supports, sit inside receptacles or are held by one or two arms; doors are open
+// or closed, devices on or off, vessels full, half full or empty; each arm reaches a set of
+// fixtures (a mobile one wherever it last drove). Clear, HandEmpty, InReach and the like are
+// derived from that, as the simulation's senses derive them from poses.
 //
-// Predicates are recognised by name (On, Holding, HandEmpty, Clear, IsOpen, IsClosed, In,
-// InReach), policies by name (see tabletop_world.cpp); anything else is not sensed / fails.
+// Policies have hidden true effects with the physics the paper's experiments rely on: an object
+// set onto an occupied block ends on the occupant; one put into a closed container ends on its
+// lid; an object out of reach cannot be grasped; what is heavy needs two arms; an appliance only
+// switches on with its door closed; a hyperparameter outside its working range misses.
+//
+// Predicates are recognised by name (On, Holding, HandEmpty, Clear, In, InReach, IsOpen,
+// IsClosed, IsSwitchedOn, IsSwitchedOff, IsFull, IsHalfFull, IsEmpty), policy templates by name
+// (tabletop_policies.cpp); anything else is not sensed, or fails.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -21,10 +24,12 @@
 namespace btgc::ground::testing {
 
 struct TabletopRules {
-  // Supports with room for any number of objects. Default: scene fixtures that are boxes (tables).
+  // Supports with room for any number of objects. Default: fixtures (scene boxes, and symbolic
+  // objects that are not movable).
   std::set<std::string> unlimited;
   std::set<std::pair<std::string, std::string>> out_of_reach;  // (arm, object)
-  std::set<std::string> heavy;  // objects that only two arms together can carry
+  // Objects only two arms together can carry. Default: bins, and scene objects over 3 kg.
+  std::set<std::string> heavy;
   // A hyperparameter outside [lo, hi] makes the policy miss (error = distance to the range).
   struct GoodRange {
     std::string policy, param;
@@ -45,8 +50,10 @@ class TabletopWorld : public FakeWorld {
                       std::mt19937_64& rng) const override;
   bool senses(model::PredicateId predicate) const override;
 
-  struct Arrangement;  // tabletop_world.cpp
-  struct Vocabulary;
+  struct Vocabulary;  // tabletop_model.h
+  const Vocabulary& vocabulary() const { return *vocabulary_; }
+  const TabletopRules& rules() const { return rules_; }
+  const model::Domain& domain() const { return domain_; }
 
  private:
   const model::Domain& domain_;
