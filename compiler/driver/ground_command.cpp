@@ -158,6 +158,7 @@ int RunGround(const GroundCommandOptions& options, DriverContext& context) {
   ground_options.llm.model = options.llm_model;
   if (const char* key = std::getenv("OPENAI_API_KEY")) ground_options.llm.api_key = key;
   ground_options.stop = &g_interrupted;
+  if (options.trace) ground_options.trace = &context.err;
 
   // ---- grounding
   ground::GroundResult result;

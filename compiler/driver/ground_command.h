@@ -37,6 +37,7 @@ struct GroundCommandOptions {
   GroundReportFormat report_format = GroundReportFormat::Text;
   bool quiet = false;              // no report on stdout (the files are still written)
   bool no_timings = false;         // reports without wall times (reproducible output)
+  bool trace = false;              // every proposal, induction and verdict on stderr
   CompileOptions compile;
 };
 

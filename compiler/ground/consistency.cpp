@@ -36,18 +36,17 @@ std::vector<Atom> groundClause(const model::Domain& domain, const model::TaskSet
 }
 
 TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
-                   const ActionModel& model, const TrialRecord& record,
-                   const std::vector<bool>& observable) {
+                   const ActionModel& model, const TrialRecord& record, const Relevance& relevant) {
   const model::TaskSet& set = domain.task_sets.at(record.task_set);
   const TrialResult& r = record.result;
-  auto seen = [&](model::PredicateId p) { return p < observable.size() && observable[p]; };
+  auto seen = [&](const Atom& a) { return relevant(record.task_set, a); };
   TrialVerdict v;
   if (!r.realized) return v;
 
   v.applicable = true;
   for (const Literal& lit : model.pre) {
-    if (!seen(lit.predicate)) continue;
     std::optional<Atom> a = groundLiteral(lit, record.binding, domain, set);
+    if (a && !seen(*a)) continue;
     bool holds = a && r.start.holds(*a);
     if (holds == lit.negated) v.applicable = false;
   }
@@ -60,18 +59,18 @@ TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schem
     return std::binary_search(v.begin(), v.end(), a);
   };
   for (const Atom& a : add)
-    if (seen(a.predicate) && !r.end.holds(a)) v.unmet.push_back(toLiteral(a));
+    if (seen(a) && !r.end.holds(a)) v.unmet.push_back(toLiteral(a));
   for (const Atom& a : pre)
-    if (seen(a.predicate) && !in(del, a) && !in(add, a) && !r.end.holds(a))
+    if (seen(a) && !in(del, a) && !in(add, a) && !r.end.holds(a))
       v.unmet.push_back(toLiteral(a));
   for (const Atom& a : del)
-    if (seen(a.predicate) && !in(add, a) && r.end.holds(a)) v.unmet.push_back(toLiteral(a, true));
+    if (seen(a) && !in(add, a) && r.end.holds(a)) v.unmet.push_back(toLiteral(a, true));
   v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty();
 
   for (const Atom& a : r.start.atoms())
-    if (seen(a.predicate) && !r.end.holds(a) && !in(del, a)) v.undeclared_deletes.push_back(a);
+    if (seen(a) && !r.end.holds(a) && !in(del, a)) v.undeclared_deletes.push_back(a);
   for (const Atom& a : r.end.atoms())
-    if (seen(a.predicate) && !r.start.holds(a) && !in(add, a)) v.undeclared_adds.push_back(a);
+    if (seen(a) && !r.start.holds(a) && !in(add, a)) v.undeclared_adds.push_back(a);
   (void)schema;
   return v;
 }

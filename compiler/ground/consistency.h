@@ -21,11 +21,9 @@ struct TrialVerdict {
   std::vector<Atom> undeclared_adds;        // false at the start, true at the end, not in add
 };
 
-// `observable`: per predicate, whether trials can check it (sensed, and in the vocabulary for
-// the undeclared-change lists).
+// Atoms `relevant` rejects are not checked and not listed (the model does not speak of them).
 TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
-                   const ActionModel& model, const TrialRecord& record,
-                   const std::vector<bool>& observable);
+                   const ActionModel& model, const TrialRecord& record, const Relevance& relevant);
 
 // The ground instances of a model's clause under a binding (wildcard deletes expanded over the
 // atoms of `state` that match them).

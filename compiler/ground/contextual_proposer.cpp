@@ -115,6 +115,12 @@ class ContextualProposer : public ModelProposer {
     for (model::PolicyId policy : s.schema.decl.policies) {
       InductionOptions opt;
       opt.required_add = required;
+      opt.relevant = ctx.relevance();
+      if (ctx.trace_sink) {
+        ctx.trace("induce " + s.schema.name(ctx.domain) + " from " +
+                  std::to_string(ctx.lifted(schema, policy).size()) + " trials");
+        opt.trace = [&ctx](const std::string& line) { ctx.trace(line); };
+      }
       Induction ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
       if (ind.model && s.schema.derived && !s.schema.extended && ind.extension) {
         ctx.extend(schema, ind.extension->pattern, ind.extension->added);
@@ -325,6 +331,7 @@ class ContextualProposer : public ModelProposer {
       as_hole.decl.add.hole = true;
       InductionOptions opt;
       opt.required_add = required;
+      opt.relevant = ctx.relevance();
       Induction ind = induce(ctx.domain, as_hole, s.space, ctx.lifted(schema), opt);
       if (!ind.model) return 0;
       m = *current;

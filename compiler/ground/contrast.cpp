@@ -17,7 +17,7 @@ std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t 
   const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
   for (std::size_t id : trial_ids) {
     const TrialRecord& r = ctx.log.at(id);
-    out.push_back({&r, judge(ctx.domain, decl, model, r, ctx.vocabulary)});
+    out.push_back({&r, judge(ctx.domain, decl, model, r, ctx.relevance())});
   }
   return out;
 }
@@ -91,7 +91,7 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
                                             j.record->result.end);
       for (const Atom& a : j.record->result.end.atoms())
         if (matches(pattern, a, j.record->binding, ctx.domain, set) &&
-            !std::binary_search(adds.begin(), adds.end(), a))
+            ctx.relevant(j.record->task_set, a) && !std::binary_search(adds.begin(), adds.end(), a))
           return true;
     }
     return false;
@@ -132,7 +132,9 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     if (!j.verdict.applicable) continue;
     (j.verdict.consistent ? good : bad).push_back(&j);
   }
-  if (good.empty() || bad.empty() || decl.params.empty()) return out;
+  // A contrast needs a few trials on each side; with one or two, some literal separates them by
+  // chance.
+  if (good.size() < 2 || bad.empty() || decl.params.empty()) return out;
   std::string lifted_head = ctx.domain.nameOf(decl.name) + "(";
   for (std::size_t i = 0; i < decl.params.size(); ++i)
     lifted_head += (i ? ", " : "") + ctx.domain.nameOf(decl.params[i].name);
@@ -143,7 +145,7 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     const LiteralSpace& space = s.space;
     std::vector<std::vector<bool>> start_good, start_bad;
     auto liftedStart = [&](const JudgedTrial* j) {
-      return lift(ctx.domain, decl, space, *j->record, ctx.vocabulary).start;
+      return lift(ctx.domain, decl, space, *j->record, ctx.relevance()).start;
     };
     for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
     for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
@@ -168,10 +170,11 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
           for (std::size_t b = 0; b < bad.size(); ++b)
             if (!excluded[b] && start_bad[b][l] == negated) ++removes;
           if (removes == 0) continue;
-          // Prefer predicates the model already talks about, then positive literals.
-          int preference = (mentionsPredicate(next, cand.predicate) ? 2 : 0) + (negated ? 0 : 1);
-          if (!best || removes > best->removes ||
-              (removes == best->removes && preference > best->preference))
+          // Positive literals first (a negated one is a last resort), then literals of
+          // predicates the model already talks about, then the one that explains the most.
+          int preference = (negated ? 0 : 4) + (mentionsPredicate(next, cand.predicate) ? 2 : 0);
+          if (!best || preference > best->preference ||
+              (preference == best->preference && removes > best->removes))
             best = Choice{l, negated, removes, preference};
         }
       }

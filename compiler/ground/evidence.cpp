@@ -42,8 +42,7 @@ std::optional<Pattern> patternOf(const Atom& atom, const std::vector<ObjectIndex
 }  // namespace
 
 LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
-                 const LiteralSpace& space, const TrialRecord& record,
-                 const std::vector<bool>& observable) {
+                 const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant) {
   const model::TaskSet& set = domain.task_sets.at(record.task_set);
   LiftedTrial out;
   out.record = &record;
@@ -56,18 +55,18 @@ LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
     out.start[i] = r.start.holds(*atom);
     out.end[i] = r.end.holds(*atom);
   }
-  auto observe = [&](model::PredicateId p) { return p < observable.size() && observable[p]; };
+  auto observe = [&](const Atom& a) { return relevant(record.task_set, a); };
   auto unbound = [&](const Atom& a) {
     return !liftAtom(a, record.binding, domain, schema).has_value();
   };
   for (const Atom& a : r.end.atoms())
-    if (observe(a.predicate) && !r.start.holds(a) && unbound(a))
+    if (observe(a) && !r.start.holds(a) && unbound(a))
       if (auto p = patternOf(a, record.binding, domain, schema)) {
         out.unbound_added.push_back(*p);
         out.unbound_added_atoms.push_back(a);
       }
   for (const Atom& a : r.start.atoms())
-    if (observe(a.predicate) && !r.end.holds(a) && unbound(a))
+    if (observe(a) && !r.end.holds(a) && unbound(a))
       if (auto p = patternOf(a, record.binding, domain, schema)) {
         out.unbound_deleted.push_back(*p);
         out.unbound_deleted_atoms.push_back(a);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct TrialRecord {
 // A literal over parameters with `_` in some places, for changes on unbound objects.
 using Pattern = model::Literal;
 
+// Which sensed atoms models look at (GroundingContext::relevant): the others never count as a
+// change, a stale belief or a contradiction.
+using Relevance = std::function<bool(std::uint32_t task_set, const Atom& atom)>;
+
 struct LiftedTrial {
   const TrialRecord* record = nullptr;
   std::vector<bool> start, end;          // per LiteralSpace::literals
@@ -41,10 +46,8 @@ struct LiftedTrial {
   bool startHolds(std::size_t literal) const { return start[literal]; }
 };
 
-// `observable`: per predicate, whether the runner senses it (only those are compared).
 LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
-                 const LiteralSpace& space, const TrialRecord& record,
-                 const std::vector<bool>& observable);
+                 const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant);
 
 // Index of a literal in the space, or nullopt.
 std::optional<std::size_t> indexOf(const LiteralSpace& space, const model::Literal& literal);

@@ -80,8 +80,7 @@ void senseInitialStates(GroundingContext& ctx) {
       ctx.notes.push_back("task set " + name + ": the declared initial state could not be set up in the world" + why);
       continue;
     }
-    auto relevant = [&](model::PredicateId p) { return ctx.vocabulary[p]; };
-    State sensed = result.start.filtered(relevant);
+    State sensed = ctx.relevantPart(t, result.start);
     State wanted = declared.filtered([&](model::PredicateId p) { return ctx.observable[p] && ctx.vocabulary[p]; });
     // What the author does not mention, the world says: atoms of a kind the init never states
     // (a predicate it does not use, or one it uses only over other types of objects, such as
@@ -113,7 +112,8 @@ void senseInitialStates(GroundingContext& ctx) {
     list(missing, "init declares atoms the world senses false");
     list(extra, "the world senses atoms init does not declare (planning keeps the declared init)");
     for (const Atom& a : result.start.atoms())
-      if (ctx.observable[a.predicate] && !in_goal[a.predicate] && !kinds.count(kindOf(a)))
+      if (ctx.observable[a.predicate] && !in_goal[a.predicate] && !ctx.declared[a.predicate] &&
+          !kinds.count(kindOf(a)))
         ctx.sensed_init[t].push_back(a);
     for (const Atom& a : ctx.sensed_init[t]) ctx.domain.task_sets[t].init.push_back(toLiteral(a));
     // Trials start from the initial state as sensed (a complete arrangement), not as declared.
@@ -173,6 +173,8 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       }
       ctx.report("sample", s.schema.name(ctx.domain) + ": " + ctx.text(i, m));
       VerificationOutcome out = verify(ctx, i, m);
+      ctx.trace("verify " + s.schema.name(ctx.domain) + ": " + ctx.text(i, m) + " -> " +
+                (out.verified ? "verified" : "rejected: " + out.why));
       if (out.verified) {
         std::optional<Verified> previous = s.verified;
         s.verified = Verified{m, out.policy, out.hyperparameters, false};
@@ -197,6 +199,8 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       ++s.refinements;
       ctx.report("refine", s.schema.name(ctx.domain) + ": " + out.why);
       RefinementProposal r = proposer.refine(ctx, i, m, out);
+      for (const Refinement& c : r.changes)
+        ctx.trace("refine " + c.action + ": " + c.kind + " " + c.change + " (" + c.evidence + ")");
       if (r.model && ctx.propose(i, *r.model, "refined")) {
         for (Refinement& c : r.changes) ctx.refinements.push_back(std::move(c));
         continue;
@@ -234,6 +238,7 @@ void rememberGrounded(const GroundResult& result, TrialRunner& runner, const Gro
 GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const GroundOptions& options,
                     ProgressSink* progress, VerifiedCache* cache) {
   GroundingContext ctx(domain, runner, options, progress);
+  ctx.trace_sink = options.trace;
   if (options.proposer == ProposerKind::Llm)
     throw std::invalid_argument("the llm proposer is not available in this build yet");
   std::unique_ptr<ModelProposer> proposer = makeContextualProposer();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <atomic>
+#include <iosfwd>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -52,6 +53,7 @@ struct GroundOptions {
   LlmOptions llm;
   // Ctrl-C: set from a signal handler thread; the engine stops at the next trial boundary.
   const std::atomic<bool>* stop = nullptr;
+  std::ostream* trace = nullptr;  // every proposal, induction and verdict, line by line
 };
 
 // ---------- progress

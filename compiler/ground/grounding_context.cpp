@@ -1,6 +1,7 @@
 #include "compiler/ground/grounding_context.h"
 
 #include <algorithm>
+#include <ostream>
 
 #include "compiler/ground/trial_pool.h"
 
@@ -49,6 +50,29 @@ GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunne
   for (model::PredicateId p = 0; p < n; ++p) vocabulary[p] = observable[p] && used[p];
   declared = vocabulary;
   sensed_init.assign(domain.task_sets.size(), {});
+  for (const model::TaskSet& set : domain.task_sets) {
+    std::set<std::vector<model::TypeId>> kinds;
+    auto add = [&](const model::GroundLiteral& l) {
+      std::vector<model::TypeId> k{l.predicate};
+      for (ObjectIndex o : l.args) k.push_back(set.objects.at(o).type);
+      kinds.insert(std::move(k));
+    };
+    for (const model::GroundLiteral& l : set.init) add(l);
+    for (const model::Task& t : set.tasks)
+      for (const model::GroundLiteral& l : t.goal) add(l);
+    ground_kinds_.push_back(std::move(kinds));
+  }
+  for (const model::ActionSchema& a : domain.actions)
+    for (const model::LiteralSet* clause : {&a.pre, &a.add, &a.del})
+      for (const Literal& l : clause->literals) {
+        std::vector<model::TypeId> k{l.predicate};
+        for (std::size_t i = 0; i < l.args.size(); ++i) {
+          const model::Term& t = l.args[i];
+          k.push_back(t.kind == Term::Kind::Param ? a.params[t.param].type.object_type
+                                                  : domain.predicates[l.predicate].params[i].type.object_type);
+        }
+        written_kinds_.push_back(std::move(k));
+      }
 
   for (Schema& s : schemasOf(domain)) {
     SchemaState state;
@@ -61,8 +85,63 @@ GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunne
     addPool(t, initialState(domain.task_sets[t]), "init", false);
 }
 
+bool GroundingContext::relevant(std::uint32_t task_set, const Atom& atom) const {
+  if (atom.predicate >= vocabulary.size() || !vocabulary[atom.predicate]) return false;
+  if (!declared[atom.predicate]) return true;
+  const model::TaskSet& set = domain.task_sets.at(task_set);
+  std::vector<model::TypeId> kind{atom.predicate};
+  for (ObjectIndex o : atom.args) kind.push_back(set.objects.at(o).type);
+  if (ground_kinds_.at(task_set).count(kind)) return true;
+  for (const std::vector<model::TypeId>& k : written_kinds_) {
+    if (k[0] != atom.predicate || k.size() != kind.size()) continue;
+    bool fits = true;
+    for (std::size_t i = 1; i < k.size() && fits; ++i) fits = domain.isSubtype(kind[i], k[i]);
+    if (fits) return true;
+  }
+  return false;
+}
+
+State GroundingContext::relevantPart(std::uint32_t task_set, const State& state) const {
+  std::vector<Atom> atoms;
+  for (const Atom& a : state.atoms())
+    if (relevant(task_set, a)) atoms.push_back(a);
+  return State(std::move(atoms));
+}
+
+bool GroundingContext::admissible(const model::ActionSchema& schema, const Literal& lit) const {
+  if (!declared[lit.predicate]) return true;
+  const model::Predicate& pred = domain.predicates[lit.predicate];
+  auto typeAt = [&](std::size_t i) {
+    const model::Term& t = lit.args[i];
+    return t.kind == Term::Kind::Param ? schema.params[t.param].type.object_type
+                                       : pred.params[i].type.object_type;
+  };
+  // Related types: one is a subtype of the other (a `surface` parameter can be a table).
+  auto related = [&](model::TypeId a, model::TypeId b) {
+    return domain.isSubtype(a, b) || domain.isSubtype(b, a);
+  };
+  for (const auto& kinds : ground_kinds_)
+    for (const std::vector<model::TypeId>& k : kinds) {
+      if (k[0] != lit.predicate || k.size() != lit.args.size() + 1) continue;
+      bool fits = true;
+      for (std::size_t i = 0; i < lit.args.size() && fits; ++i)
+        fits = lit.args[i].kind == Term::Kind::Wildcard || related(typeAt(i), k[i + 1]);
+      if (fits) return true;
+    }
+  for (const std::vector<model::TypeId>& k : written_kinds_) {
+    if (k[0] != lit.predicate || k.size() != lit.args.size() + 1) continue;
+    bool fits = true;
+    for (std::size_t i = 0; i < lit.args.size() && fits; ++i)
+      fits = lit.args[i].kind == Term::Kind::Wildcard || related(typeAt(i), k[i + 1]);
+    if (fits) return true;
+  }
+  return false;
+}
+
 void GroundingContext::refresh(std::uint32_t schema) {
-  schemas[schema].space = literalSpace(domain, schemas[schema].schema.decl, vocabulary);
+  const model::ActionSchema& decl = schemas[schema].schema.decl;
+  schemas[schema].space = literalSpace(domain, decl, vocabulary,
+                                       [&](const Literal& l) { return admissible(decl, l); });
 }
 
 std::string GroundingContext::text(std::uint32_t schema, const ActionModel& model) const {
@@ -160,7 +239,7 @@ std::vector<LiftedTrial> GroundingContext::lifted(std::uint32_t schema,
     const TrialRecord& r = log[id];
     if (policy != model::kNone && r.policy != policy) continue;
     if (!r.result.realized || r.policy == model::kNone) continue;
-    out.push_back(lift(domain, s.schema.decl, s.space, r, vocabulary));
+    out.push_back(lift(domain, s.schema.decl, s.space, r, relevance()));
   }
   return out;
 }
@@ -173,6 +252,7 @@ bool GroundingContext::propose(std::uint32_t schema, const ActionModel& model,
   s.proposed.push_back(t);
   s.candidate = model;
   ++candidates_proposed;
+  trace("propose " + s.schema.name(domain) + ": " + t + (why.empty() ? "" : "  [" + why + "]"));
   report("propose", s.schema.name(domain) + " " + t + (why.empty() ? "" : " (" + why + ")"));
   return true;
 }
@@ -230,6 +310,10 @@ void GroundingContext::extend(std::uint32_t schema, const Pattern& pattern, bool
                   cycle};
   refinements.push_back(note);
   (void)index;
+}
+
+void GroundingContext::trace(const std::string& line) const {
+  if (trace_sink) *trace_sink << line << "\n";
 }
 
 bool GroundingContext::stopRequested() const { return !stopReason().empty(); }

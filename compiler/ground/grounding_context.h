@@ -83,6 +83,19 @@ class GroundingContext {
   // Per task set: initial atoms of predicates its author does not mention, as the world senses
   // them (InReach in a task set that never speaks of reach). Planning adds them to init.
   std::vector<std::vector<Atom>> sensed_init;
+
+  // Whether models look at an atom the world senses: its predicate is in the vocabulary, and for
+  // a predicate the author mentions, the atom is of a kind the author mentions — its objects'
+  // types fit a declared init or goal atom, or a literal of a written model. InReach over
+  // tables is, InReach over the cups on them is not, when the author only ever says which
+  // tables an arm reaches. (Trials still sense everything: set-ups reproduce whole states.)
+  bool relevant(std::uint32_t task_set, const Atom& atom) const;
+  State relevantPart(std::uint32_t task_set, const State& state) const;
+  Relevance relevance() const {
+    return [this](std::uint32_t set, const Atom& a) { return relevant(set, a); };
+  }
+  // The same for a literal of a schema (by its parameters' types): what the model space holds.
+  bool admissible(const model::ActionSchema& schema, const model::Literal& literal) const;
   std::deque<TrialRecord> log;
   std::vector<PoolState> pool;
   PolicySampler sampler;
@@ -111,11 +124,18 @@ class GroundingContext {
   std::string stopReason() const;
   double elapsed() const;
   void report(const std::string& phase, const std::string& detail);
+  // Decisions of the engine, line by line (btgc ground --trace); null: none.
+  std::ostream* trace_sink = nullptr;
+  void trace(const std::string& line) const;
   const model::TaskSet& taskSet(std::uint32_t i) const { return domain.task_sets.at(i); }
   std::string text(std::uint32_t schema, const ActionModel& model) const;
 
  private:
   void noteVocabulary(const TrialRecord& record);
+  // Per task set: the kinds (predicate, then object types) of its declared init and goal atoms;
+  // and the kinds (predicate, then parameter types) of the literals of written models.
+  std::vector<std::set<std::vector<model::TypeId>>> ground_kinds_;
+  std::vector<std::vector<model::TypeId>> written_kinds_;
   std::chrono::steady_clock::time_point start_;
   std::vector<std::size_t> per_schema_counter_;
 };

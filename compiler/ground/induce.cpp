@@ -114,7 +114,8 @@ bool startSatisfies(const LiteralSpace& space, const LiftedTrial& t, const Actio
 }  // namespace
 
 bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
-             const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model) {
+             const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model,
+             const Relevance& relevant) {
   const TrialRecord& r = *trial.record;
   const model::TaskSet& set = domain.task_sets.at(r.task_set);
   auto deleted = [&](const Literal& lit) {
@@ -141,6 +142,7 @@ bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
     // A wildcard delete: no matching atom may be true at the end unless the model adds it.
     for (const Atom& a : r.result.end.atoms()) {
       if (!matches(lit, a, r.binding, domain, set)) continue;
+      if (relevant && !relevant(r.task_set, a)) continue;
       bool added = false;
       for (const Literal& add : model.add) {
         std::optional<Atom> g = groundLiteral(add, r.binding, domain, set);
@@ -190,7 +192,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
     for (std::size_t i : eligible) {
       if (!startSatisfies(space, trials[i], m)) continue;
       ++covered;
-      if (!endFits(domain, schema.decl, space, trials[i], m)) bad.push_back(i);
+      if (!endFits(domain, schema.decl, space, trials[i], m, options.relevant)) bad.push_back(i);
     }
   };
 
@@ -205,11 +207,23 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
     return std::count_if(c.learned.model.del.begin(), c.learned.model.del.end(), hasWildcard) +
            static_cast<long>(c.learned.unbound_deletes.size());
   };
-  // No contradictions first; then effects bound to the parameters (a change on an object the
-  // action does not name explains less); then the model that covers the most trials.
+  // Parameters the model never mentions: a binding that names the wrong support is as good as
+  // any, which is what trials from such bindings learn.
+  auto unused = [&](const Candidate& c) {
+    std::vector<bool> used(schema.decl.params.size(), false);
+    for (const auto* clause : {&c.learned.model.pre, &c.learned.model.add, &c.learned.model.del})
+      for (const Literal& l : *clause)
+        for (const Term& t : l.args)
+          if (t.kind == Term::Kind::Param && t.param < used.size()) used[t.param] = true;
+    return std::count(used.begin(), used.end(), false);
+  };
+  // No contradictions first; then models that use every parameter and bind their effects to
+  // them (a change on an object the action does not name explains less); then the model that
+  // covers the most trials.
   auto better = [&](const Candidate& a, const Candidate& b) {
     if (a.bad.empty() != b.bad.empty()) return a.bad.empty();
     if (a.bad.size() != b.bad.size()) return a.bad.size() < b.bad.size();
+    if (unused(a) != unused(b)) return unused(a) < unused(b);
     if (wildcards(a) != wildcards(b)) return wildcards(a) < wildcards(b);
     if (a.covered != b.covered) return a.covered > b.covered;
     return a.learned.model.add.size() > b.learned.model.add.size();
@@ -262,6 +276,11 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
       canonicalize(c.learned.model);
       evaluate(c.learned.model, c.covered, c.bad);
     }
+    if (options.trace)
+      options.trace("  group " + std::to_string(seed) + ": " +
+                    modelText(domain, schema.decl, c.learned.model) + " (from " +
+                    std::to_string(c.focus.size()) + " trials, covers " + std::to_string(c.covered) +
+                    ", contradicted by " + std::to_string(c.bad.size()) + ")");
     if (!best || better(c, *best)) best = std::move(c);
   }
   if (!best) {
@@ -273,6 +292,27 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   }
   out.model = best->learned.model;
   out.focus = best->focus;
+  // A stale-delete pattern must not match what a focus trial kept true (its `_` would delete it).
+  auto kept = [&](const Pattern& p) {
+    for (std::size_t f : best->focus) {
+      const TrialRecord& r = *trials[f].record;
+      const model::TaskSet& set = domain.task_sets.at(r.task_set);
+      for (const Atom& a : r.result.end.atoms()) {
+        if (!matches(p, a, r.binding, domain, set)) continue;
+        if (options.relevant && !options.relevant(r.task_set, a)) continue;
+        bool added = false;
+        for (const Literal& l : out.model->add) {
+          std::optional<Atom> g = groundLiteral(l, r.binding, domain, set);
+          added = added || (g && *g == a);
+        }
+        if (!added) return true;
+      }
+    }
+    return false;
+  };
+  best->learned.unbound_deletes.erase(
+      std::remove_if(best->learned.unbound_deletes.begin(), best->learned.unbound_deletes.end(), kept),
+      best->learned.unbound_deletes.end());
   out.covered = best->covered;
   out.contradicting = best->bad.size();
   out.unbound_deletes = best->learned.unbound_deletes;

@@ -27,6 +27,8 @@ struct InductionOptions {
   // explains the most trials.
   std::vector<model::Literal> required_add;
   bool negative_preconditions = true;
+  Relevance relevant;  // which atoms a wildcard delete may be contradicted by; empty: all
+  std::function<void(const std::string&)> trace;  // the candidates considered, for --trace
 };
 
 struct Induction {
@@ -52,6 +54,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
 // Whether a trial's end fits `model` given its start (pre \ del still true, add true, del
 // false), on the literals of the space. Wildcard deletes are checked on the unbound atoms.
 bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
-             const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model);
+             const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model,
+             const Relevance& relevant = {});
 
 }  // namespace btgc::ground

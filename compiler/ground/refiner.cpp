@@ -99,7 +99,8 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
     }
     const LiteralSpace& space = s.space;
     std::vector<LiftedTrial> lifted;
-    for (const JudgedTrial* j : ran) lifted.push_back(lift(ctx.domain, decl, space, *j->record, ctx.vocabulary));
+    for (const JudgedTrial* j : ran)
+      lifted.push_back(lift(ctx.domain, decl, space, *j->record, ctx.relevance()));
     for (std::size_t l = 0; l < space.literals.size(); ++l) {
       std::size_t end_true = 0, made_true = 0, made_false = 0, end_false = 0;
       for (const LiftedTrial& t : lifted) {

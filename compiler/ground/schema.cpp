@@ -250,7 +250,8 @@ std::optional<std::vector<ObjectIndex>> policyObjects(const model::Domain& domai
 }
 
 LiteralSpace literalSpace(const model::Domain& domain, const model::ActionSchema& schema,
-                          const std::vector<bool>& vocabulary) {
+                          const std::vector<bool>& vocabulary,
+                          const std::function<bool(const model::Literal&)>& admit) {
   LiteralSpace space;
   const auto n = static_cast<std::uint32_t>(schema.params.size());
   for (model::PredicateId p = 0; p < domain.predicates.size(); ++p) {
@@ -276,7 +277,8 @@ LiteralSpace literalSpace(const model::Domain& domain, const model::ActionSchema
         lit.predicate = p;
         for (std::uint32_t v : at)
           lit.args.push_back(v == n ? Term{Term::Kind::Wildcard, 0, {}} : Term{Term::Kind::Param, v, {}});
-        (any_wildcard ? space.wildcards : space.literals).push_back(std::move(lit));
+        if (!admit || admit(lit))
+          (any_wildcard ? space.wildcards : space.literals).push_back(std::move(lit));
       }
       std::size_t i = 0;
       while (i < k && ++at[i] == n + 1) at[i++] = 0;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,6 +94,7 @@ struct LiteralSpace {
   std::vector<model::Literal> wildcards;
 };
 LiteralSpace literalSpace(const model::Domain& domain, const model::ActionSchema& schema,
-                          const std::vector<bool>& vocabulary);
+                          const std::vector<bool>& vocabulary,
+                          const std::function<bool(const model::Literal&)>& admit = {});
 
 }  // namespace btgc::ground

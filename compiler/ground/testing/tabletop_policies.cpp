@@ -113,9 +113,12 @@ struct Run {
       return true;
     }
     if (!m.reaches(w, a, s) || !m.reaches(w, b, s)) return outOfReach();
-    w.place[x].holders = {a};
-    bool ok = place(a, x, s, false);
-    return ok;
+    if (s == x || m.wouldCycle(w, x, s)) return fail("place_together: cannot place an object on itself");
+    ObjectIndex target = s;  // on the top of s, or on what sits there already
+    for (std::size_t guard = 0; !m.hasRoom(w, target) && guard < m.size(); ++guard)
+      target = m.onTop(w, target).front();
+    w.place[x] = Place{Place::Kind::On, target, {}};
+    return true;
   }
 };
 

@@ -130,7 +130,7 @@ bool TabletopModel::reaches(const Arrangement& w, ObjectIndex arm, ObjectIndex o
   if (r_.out_of_reach.count({arm, o})) return false;
   for (std::size_t guard = 0; guard <= size(); ++guard) {
     const Place& p = w.place[o];
-    if (p.kind == Place::Kind::Held) return holds(w, arm, o);
+    if (p.kind == Place::Kind::Held) return false;
     if (p.kind == Place::Kind::None) return w.reach[arm].count(o) > 0;
     o = p.where;
     if (r_.out_of_reach.count({arm, o})) return false;
@@ -254,9 +254,9 @@ bool randomizeRest(const TabletopModel& m, Arrangement& w, const std::vector<boo
     if (options.empty()) return false;
     w.place[x] = pick(options, rng);
   }
-  // A second free hand sometimes holds an object already held (a dual-arm grasp).
+  // A second free hand sometimes holds a heavy object already held (a dual-arm grasp).
   for (ObjectIndex x = 0; x < m.size(); ++x) {
-    if (w.place[x].kind != Place::Kind::Held) continue;
+    if (w.place[x].kind != Place::Kind::Held || !m.isHeavy(x)) continue;
     for (ObjectIndex arm = 0; arm < m.size(); ++arm)
       if (m.isArm(arm) && m.handEmpty(w, arm) && coin(rng, 3)) {
         w.place[x].holders.push_back(arm);
