@@ -251,6 +251,8 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
     command->add_flag("--quiet", options.quiet, "Write the files only: no report, no progress");
     command->add_flag("--no-timings", options.no_timings,
                       "Leave wall times out of the reports (reproducible output)");
+    command->add_flag("--trace", options.trace,
+                      "Print every proposal, induction and verdict of the engine on stderr");
     addCompileFlags(command, options.compile);
   }
   {
