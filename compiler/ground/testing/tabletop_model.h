@@ -67,9 +67,8 @@ class TabletopModel {
   bool holds(const Arrangement& w, ObjectIndex arm, ObjectIndex x) const;
   bool hasRoom(const Arrangement& w, ObjectIndex s) const { return r_.unlimited[s] || clear(w, s); }
   bool wouldCycle(const Arrangement& w, ObjectIndex x, ObjectIndex s) const;
-  // An arm reaches a fixture in its reach set and an object through what it rests on or is in;
-  // never an object a rule puts out of reach. Reach is about where things rest: an object in a
-  // hand is in nobody's reach (so driving with it does not change what the arm reaches).
+  // An arm reaches a fixture in its reach set, an object through what it rests on or is in, and
+  // what it holds; never an object a rule (or the init) puts out of reach.
   bool reaches(const Arrangement& w, ObjectIndex arm, ObjectIndex o) const;
 
   Arrangement empty() const;

@@ -77,6 +77,17 @@ TabletopWorld::TabletopWorld(const model::Domain& domain, TabletopRules rules)
         for (ObjectIndex o = 0; o < n; ++o)
           if (!r.arm[o] && !r.movable[o]) r.default_reach[a].insert(o);
     }
+    // An init that says which movable objects an arm reaches leaves the others out of its reach.
+    for (ObjectIndex a = 0; a < n; ++a) {
+      if (!r.arm[a]) continue;
+      std::set<ObjectIndex> listed;
+      for (const model::GroundLiteral& l : set.init)
+        if (l.predicate == v.in_reach && !l.negated && l.args[0] == a && r.movable[l.args[1]])
+          listed.insert(l.args[1]);
+      if (listed.empty()) continue;
+      for (ObjectIndex o = 0; o < n; ++o)
+        if (r.movable[o] && !listed.count(o)) r.out_of_reach.insert({a, o});
+    }
     for (const auto& [arm, object] : rules_.out_of_reach) {
       auto a = set.findObject(domain.symbols.find(arm));
       auto x = set.findObject(domain.symbols.find(object));
@@ -130,7 +141,7 @@ bool TabletopModel::reaches(const Arrangement& w, ObjectIndex arm, ObjectIndex o
   if (r_.out_of_reach.count({arm, o})) return false;
   for (std::size_t guard = 0; guard <= size(); ++guard) {
     const Place& p = w.place[o];
-    if (p.kind == Place::Kind::Held) return false;
+    if (p.kind == Place::Kind::Held) return holds(w, arm, o);
     if (p.kind == Place::Kind::None) return w.reach[arm].count(o) > 0;
     o = p.where;
     if (r_.out_of_reach.count({arm, o})) return false;
