@@ -12,6 +12,7 @@
 //   precondition is dropped.
 // Refinement of failed verifications is the Refiner's (refiner.h).
 #include <algorithm>
+#include <set>
 
 #include "compiler/ground/induce.h"
 #include "compiler/ground/proposer.h"
@@ -278,7 +279,7 @@ class ContextualProposer : public ModelProposer {
     // First a schema whose trials already made the literal true.
     for (const Option& o : options) {
       SchemaState& s = ctx.schemas[o.schema];
-      if (contains(s.required_add, o.lifted)) continue;
+      if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
       std::optional<std::size_t> index = indexOf(s.space, o.lifted);
       bool seen = false;
       for (const LiftedTrial& t : ctx.lifted(o.schema))
@@ -291,7 +292,7 @@ class ContextualProposer : public ModelProposer {
     for (const Option& o : options) {
       if (budget < kTargetedTrials || ctx.stopRequested() || tried >= 2) break;
       SchemaState& s = ctx.schemas[o.schema];
-      if (contains(s.required_add, o.lifted)) continue;
+      if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
       // An action whose precondition requires the literal is not what adds it; one whose model
       // adds it already is not what is missing (the failure is elsewhere).
       if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
@@ -350,53 +351,140 @@ class ContextualProposer : public ModelProposer {
     return 1;
   }
 
-  // Tries the action without one precondition.
+  // Tries the action without one precondition (identified by a ground literal of an instance).
   std::size_t relax(GroundingContext& ctx, const PlanCheck& check, const plan::ActionInstance& a,
                     const GroundLiteral& blocking, std::uint32_t task_set, std::size_t& budget) {
-    if (a.action >= check.action_schema.size() || budget < kTargetedTrials) return 0;
+    if (a.action >= check.action_schema.size()) return 0;
     std::uint32_t schema = check.action_schema[a.action];
-    SchemaState& s = ctx.schemas[schema];
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) return 0;
     const model::TaskSet& set = ctx.taskSet(task_set);
-    // The precondition literal that grounds to the blocking one under the action's binding.
-    std::optional<Literal> pre;
     for (const Literal& l : current->pre) {
       std::optional<Atom> g = groundLiteral(l, a.args, ctx.domain, set);
-      if (g && *g == toAtom(blocking) && l.negated == blocking.negated) pre = l;
+      if (g && *g == toAtom(blocking) && l.negated == blocking.negated)
+        return relaxLifted(ctx, schema, l, budget);
     }
-    if (!pre) return 0;
+    return 0;
+  }
+
+  // Trials from starts where `pre` is false and the rest of the precondition holds. Consistent
+  // enough: the precondition goes. Consistent only for some type of one parameter (placing on a
+  // table that is not clear works, on a cup that is not does not): a copy of the action narrowed
+  // to that type goes without it.
+  std::size_t relaxLifted(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
+                          std::size_t& budget) {
+    if (budget < kTargetedTrials) return 0;
+    SchemaState& s = ctx.schemas[schema];
+    const ActionModel* current = currentModel(ctx, schema);
+    if (!current) return 0;
     ActionModel relaxed = *current;
     relaxed.pre.erase(std::remove_if(relaxed.pre.begin(), relaxed.pre.end(),
-                                     [&](const Literal& l) { return sameLiteral(l, *pre); }),
+                                     [&](const Literal& l) { return sameLiteral(l, pre); }),
                       relaxed.pre.end());
-    std::string text = literalText(ctx.domain, s.schema.decl, *pre);
-    if (std::find(s.rejected.begin(), s.rejected.end(), ctx.text(schema, relaxed)) != s.rejected.end())
+    std::string text = literalText(ctx.domain, s.schema.decl, pre);
+    std::string relaxed_text = ctx.text(schema, relaxed);
+    if (std::find(s.rejected.begin(), s.rejected.end(), relaxed_text) != s.rejected.end() ||
+        std::find(s.relaxations.begin(), s.relaxations.end(), relaxed_text) != s.relaxations.end())
       return 0;
+    s.relaxations.push_back(relaxed_text);
     std::vector<Literal> holds = relaxed.pre;
-    Literal opposite = *pre;
+    Literal opposite = pre;
     opposite.negated = !opposite.negated;
     holds.push_back(opposite);
     std::size_t before = s.trials.size();
-    budget -= probe(ctx, schema, kTargetedTrials, holds, {}, "relax " + text);
+    budget -= probe(ctx, schema, 2 * kTargetedTrials, holds, {}, "relax " + text);
     std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
-    std::size_t applicable = 0, consistent = 0;
-    for (const JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids)) {
-      if (!j.verdict.applicable) continue;
-      ++applicable;
-      consistent += j.verdict.consistent;
+    std::vector<JudgedTrial> judged;
+    for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids))
+      if (j.verdict.applicable) judged.push_back(j);
+    std::size_t consistent = 0;
+    for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
+    const std::string name = s.schema.name(ctx.domain);
+    if (!judged.empty() && double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
+      ctx.refinements.push_back({name, "dropped precondition", text,
+                                 name + " ended consistent in " + std::to_string(consistent) + "/" +
+                                     std::to_string(judged.size()) + " trials started where " + text +
+                                     " did not hold",
+                                 ctx.cycle});
+      return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
     }
-    if (applicable == 0 || double(consistent) < ctx.options.min_success_rate * double(applicable)) {
-      s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
-               std::to_string(applicable) + " trials without it";
-      return 0;
+    s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
+             std::to_string(judged.size()) + " trials without it";
+    if (std::optional<std::pair<std::uint32_t, model::TypeId>> split = splitType(ctx, schema, judged)) {
+      Schema narrowed = s.schema;
+      narrowed.decl.params[split->first].type.object_type = split->second;
+      std::string type = ctx.domain.nameOf(ctx.domain.types[split->second].name);
+      narrowed.decl.name = ctx.domain.symbols.intern(name + "_" + type);
+      narrowed.source = model::kNone;
+      narrowed.specialized = true;
+      std::uint32_t added = ctx.addSchema(std::move(narrowed));
+      std::string param = ctx.domain.nameOf(s.schema.decl.params[split->first].name);
+      ctx.refinements.push_back(
+          {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
+           name + " without " + text + " ended consistent in every trial where " + param + " was a " +
+               type + " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
+               " trials overall",
+           ctx.cycle});
+      return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
     }
-    ctx.refinements.push_back({s.schema.name(ctx.domain), "dropped precondition", text,
-                               s.schema.name(ctx.domain) + " ended consistent in " +
-                                   std::to_string(consistent) + "/" + std::to_string(applicable) +
-                                   " trials started where " + text + " did not hold",
-                               ctx.cycle});
-    return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
+    return 0;
+  }
+
+  // A parameter and a narrower type under which every trial was consistent (at least two) and
+  // no inconsistent trial falls.
+  std::optional<std::pair<std::uint32_t, model::TypeId>> splitType(
+      const GroundingContext& ctx, std::uint32_t schema, const std::vector<JudgedTrial>& judged) const {
+    const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
+    for (std::uint32_t p = 0; p < decl.params.size(); ++p) {
+      const model::TypeId declared = decl.params[p].type.object_type;
+      std::set<model::TypeId> candidates;
+      for (const JudgedTrial& j : judged) {
+        if (!j.verdict.consistent) continue;
+        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+        for (model::TypeId t = set.objects.at(j.record->binding[p]).type; t != model::kNone;
+             t = ctx.domain.types[t].parent)
+          if (t != declared && ctx.domain.isSubtype(t, declared)) candidates.insert(t);
+      }
+      std::optional<model::TypeId> best;
+      std::size_t best_count = 0;
+      for (model::TypeId t : candidates) {
+        std::size_t ok = 0;
+        bool clean = true;
+        for (const JudgedTrial& j : judged) {
+          const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+          if (!ctx.domain.isSubtype(set.objects.at(j.record->binding[p]).type, t)) continue;
+          if (j.verdict.consistent) ++ok;
+          else clean = false;
+        }
+        if (clean && ok >= 2 && ok > best_count) {
+          best = t;
+          best_count = ok;
+        }
+      }
+      if (best) return std::make_pair(p, *best);
+    }
+    return std::nullopt;
+  }
+
+  // Preconditions nothing can make true: false somewhere initially and added by no model. When
+  // the planning context says nothing more specific, each is a candidate for relaxation.
+  std::size_t relaxDeadPreconditions(GroundingContext& ctx, std::size_t& budget) {
+    std::size_t proposed = 0;
+    for (std::uint32_t i = 0; i < ctx.schemas.size() && budget >= kTargetedTrials; ++i) {
+      const ActionModel* m = currentModel(ctx, i);
+      if (!m || ctx.schemas[i].schema.specialized) continue;
+      for (const Literal& l : m->pre) {
+        if (l.negated) continue;
+        bool added = false;
+        for (std::uint32_t j = 0; j < ctx.schemas.size() && !added; ++j)
+          if (const ActionModel* other = currentModel(ctx, j))
+            for (const Literal& a : other->add) added = added || a.predicate == l.predicate;
+        if (added) continue;
+        proposed += relaxLifted(ctx, i, l, budget);
+        if (proposed) return proposed;
+      }
+    }
+    return proposed;
   }
 
   std::size_t useContext(GroundingContext& ctx, const PlanCheck& check, const FailedTask& f,
@@ -415,10 +503,18 @@ class ContextualProposer : public ModelProposer {
         proposed += relax(ctx, check, b.action, b.blocking, f.task_set, budget);
     for (const plan::UnreachablePrecondition& u : f.context.unreachable_preconditions)
       proposed += relax(ctx, check, u.action, u.literal, f.task_set, budget);
-    // The closest frontier: its unmet literals that no proposal covered yet.
-    if (proposed == 0 && !f.context.closest.empty())
-      for (const GroundLiteral& g : f.context.closest.front().unmet)
-        if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget);
+    // The closest frontier conditions: what they lack initially is either added by no action
+    // (seek an achiever) or a precondition of the next action towards the goal that perhaps is
+    // not needed (try that action without it).
+    if (proposed == 0)
+      for (const plan::FrontierCondition& c : f.context.closest) {
+        for (const GroundLiteral& g : c.unmet) {
+          if (!c.then.empty()) proposed += relax(ctx, check, c.then.front(), g, f.task_set, budget);
+          if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget);
+        }
+        if (proposed > 0 || budget < kTargetedTrials) break;
+      }
+    if (proposed == 0) proposed += relaxDeadPreconditions(ctx, budget);
     return proposed;
   }
 };

@@ -194,6 +194,8 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       if (ctx.stopRequested()) break;
       if (s.refinements >= ctx.options.max_refinements) {
         s.candidate.reset();
+        for (model::Literal& l : s.required_add) s.refused_add.push_back(l);
+        s.required_add.clear();
         break;
       }
       ++s.refinements;
@@ -208,6 +210,9 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       s.candidate.reset();
       if (!r.why.empty()) s.note = r.why;
       if (r.infeasible && !s.verified) s.infeasible = true;
+      // What planning asked this action to add, no policy does: do not ask again.
+      for (model::Literal& l : s.required_add) s.refused_add.push_back(l);
+      s.required_add.clear();
     }
   }
 }

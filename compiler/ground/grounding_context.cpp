@@ -248,13 +248,27 @@ bool GroundingContext::propose(std::uint32_t schema, const ActionModel& model,
                                const std::string& why) {
   SchemaState& s = schemas.at(schema);
   std::string t = text(schema, model);
-  if (std::find(s.proposed.begin(), s.proposed.end(), t) != s.proposed.end()) return false;
-  s.proposed.push_back(t);
+  if (std::find(s.rejected.begin(), s.rejected.end(), t) != s.rejected.end()) return false;
+  if ((s.candidate && *s.candidate == model) || (s.verified && s.verified->model == model))
+    return false;
+  if (std::find(s.proposed.begin(), s.proposed.end(), t) == s.proposed.end()) {
+    s.proposed.push_back(t);
+    ++candidates_proposed;
+  }
   s.candidate = model;
-  ++candidates_proposed;
   trace("propose " + s.schema.name(domain) + ": " + t + (why.empty() ? "" : "  [" + why + "]"));
   report("propose", s.schema.name(domain) + " " + t + (why.empty() ? "" : " (" + why + ")"));
   return true;
+}
+
+std::uint32_t GroundingContext::addSchema(Schema schema) {
+  SchemaState state;
+  state.schema = std::move(schema);
+  schemas.push_back(std::move(state));
+  per_schema_counter_.push_back(0);
+  const auto index = static_cast<std::uint32_t>(schemas.size() - 1);
+  refresh(index);
+  return index;
 }
 
 void GroundingContext::extend(std::uint32_t schema, const Pattern& pattern, bool added) {

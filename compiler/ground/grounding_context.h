@@ -38,8 +38,10 @@ struct SchemaState {
   std::vector<std::size_t> trials;       // ids into GroundingContext::log
   std::vector<std::string> proposed;     // texts of every model proposed for it
   std::vector<std::string> rejected;     // texts of models whose verification failed
+  std::vector<std::string> relaxations;  // relaxed models already tried
   std::size_t refinements = 0;
   std::vector<model::Literal> required_add;  // literals planning contexts asked it to add
+  std::vector<model::Literal> refused_add;   // ... whose models no policy matched: not again
   std::string cache_key;
 };
 
@@ -112,9 +114,12 @@ class GroundingContext {
   // Lifted views of a schema's trials (optionally only those of one policy).
   std::vector<LiftedTrial> lifted(std::uint32_t schema,
                                   model::PolicyId policy = model::kNone) const;
-  // Records a proposal; false when the same model was proposed for the schema before.
+  // Records a proposal; false when the same model was rejected before, or is the schema's
+  // candidate or verified model already.
   bool propose(std::uint32_t schema, const ActionModel& model, const std::string& why);
   void refresh(std::uint32_t schema);  // recompute the literal space after a vocabulary change
+  // A new schema (a specialization of another); returns its index.
+  std::uint32_t addSchema(Schema schema);
   // Replaces a derived schema's declaration (extra parameter); its trials are rebound.
   void extend(std::uint32_t schema, const Pattern& pattern, bool added);
   void addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed,

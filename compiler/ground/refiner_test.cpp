@@ -186,28 +186,25 @@ action Lift(r1: arm, r2: arm, x: box_item, s: surface) {
 }
 
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
-  Grounded g = ground(testing::blocksWith(R"(
+  std::string blocks = testing::blocksWith("");
+  std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks
+  Grounded g = ground(world + R"(
 action Pick(r: arm, x: block, s: surface) {
   pre: HandEmpty(r), On(x, s), Clear(x);
   add: Holding(r, x);
   del: HandEmpty(r), On(x, s);
   policy: top_grasp;
 }
-)") + R"(
 tasks Reach in table_top {
   init: HandEmpty(panda), On(a, table), On(b, table), On(c, table), On(d, table),
         Clear(a), Clear(b), Clear(c), Clear(d), InReach(panda, a), InReach(panda, b),
         InReach(panda, c), InReach(panda, table);
   task hold: goal Holding(panda, b);
 }
-)",
-                      [] {
-                        TabletopRules rules;
-                        rules.out_of_reach = {{"panda", "d"}};
-                        return rules;
-                      }());
+)");
   INFO(g.refinements());
   CHECK(g.refined("Pick", "added precondition", "InReach(r, x)"));
+  CHECK(g.result.complete);
 }
 
 TEST_CASE("Put with a stale On(x, old) belief: a wildcard delete is added") {

@@ -35,6 +35,7 @@ struct Schema {
   model::ActionId source = model::kNone;  // the input domain's action, kNone when derived
   bool derived = false;                 // made from a policy template
   bool extended = false;                // gained a parameter for an effect on an unbound object
+  bool specialized = false;             // a copy of another with a parameter's type narrowed
 
   const std::string& name(const model::Domain& d) const { return d.nameOf(decl.name); }
   bool hasHoles() const { return decl.pre.hole || decl.add.hole || decl.del.hole; }

@@ -202,7 +202,8 @@ std::string groundedSource(const GroundResult& r, const GroundedSourceInput& in)
   for (const GroundedAction& a : r.actions) {
     model::ActionSchema decl = a.schema.decl;
     auto found = declared.find(d.nameOf(decl.name));
-    bool in_root = found != declared.end() && !a.schema.derived;
+    bool added = a.schema.derived || a.schema.specialized;
+    bool in_root = found != declared.end() && !added;
     if (in_root) decl.span = found->second;
     if (a.status == ActionStatus::Verified) {
       decl.pre = {false, a.model.pre, {}};
@@ -218,7 +219,7 @@ std::string groundedSource(const GroundResult& r, const GroundedSourceInput& in)
                    std::to_string(a.stats.applicable) + " trials";
       std::string text = emit::ActionSource(d, decl, comment);
       if (in_root) edits.push_back({decl.span, text});  // the comment lands above `action`
-      else if (a.schema.derived) appended += "\n" + text;
+      else if (added) appended += "\n" + text;
       continue;
     }
     if (!in_root) continue;
@@ -241,7 +242,7 @@ std::string groundedSource(const GroundResult& r, const GroundedSourceInput& in)
     }
   }
   if (!appended.empty())
-    edits.push_back({Span{}, "// Actions grounded from the policy templates by btgc ground.\n" +
+    edits.push_back({Span{}, "// Actions btgc ground added: derived from policy templates, or narrowed copies of others.\n" +
                                  appended.substr(1)});
   return emit::EditSource(in.root ? in.root->text() : std::string(), std::move(edits));
 }
