@@ -71,7 +71,8 @@ void ArmControlForce::calcForce(const SimTK::State& state,
       robot.last_torques[i] = tau;
       mobility_forces[u] += tau;
     }
-    double width = robot.control.held ? robot.control.held_width : robot.control.gripper_command;
+    double width = robot.control.held || robot.control.held_handle ? robot.control.held_width
+                                                                     : robot.control.gripper_command;
     for (std::size_t i = 0; i < robot.finger_mobods.size(); ++i) {
       const SimTK::MobilizedBody& body = matter.getMobilizedBody(robot.finger_mobods[i]);
       const JointLimit& limit = robot.finger_limits[i];

@@ -149,6 +149,8 @@ std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& sol
     for (std::uint32_t j = 0; j < solids.size(); ++j) {
       const ContactSolid& target = solids[j];
       if (i == j || (probe.is_static && target.is_static) || probe.mobod == target.mobod) continue;
+      // The parts of one articulated fixture (a door and its carcass) do not collide.
+      if (probe.body == target.body && probe.body != kFloor) continue;
       // Each pair is probed one way only, the smaller solid into the larger (ties: by index):
       // probing both ways would double the stiffness of a face-on-face contact (and halve the
       // stable step).

@@ -110,6 +110,14 @@ void World::Impl::updateGrasps() {
     RobotInstance& robot = robots[r];
     if (!robot.tcp_mobod.isValid() || robot.finger_mobods.empty()) continue;
     RobotControl& control = robot.control;
+    if (control.held_handle) {
+      if (control.gripper_command > control.held_width + kReleaseMargin) {
+        SimTK::State s = state();
+        releaseHandle(s, r);
+        reinitialize(s);
+      }
+      continue;
+    }
     if (control.held) {
       if (control.gripper_command > control.held_width + kReleaseMargin) {
         SimTK::State s = state();
@@ -145,6 +153,7 @@ void World::Impl::updateGrasps() {
         break;
       }
     }
+    if (!control.held) gripHandle(r, before, width);
   }
 }
 

@@ -20,6 +20,19 @@ BodyIndex SceneBuilder::robot(const std::string& name, const model::Vec3& at, do
   return static_cast<BodyIndex>(scene.bodies.size() - 1);
 }
 
+BodyIndex SceneBuilder::urdfFixture(const std::string& name, const std::string& file,
+                                    const model::Vec3& at, double yaw) {
+  model::SceneBody body;
+  body.name = domain.symbols.intern(name);
+  body.role = model::BodyRole::Fixture;
+  body.shape.kind = model::Shape::Kind::Urdf;
+  body.shape.urdf_path = std::string(BTGC_SOURCE_ROOT) + "/stdlib/robots/fixtures/" + file;
+  body.pose.position = at;
+  body.pose.yaw = yaw;
+  scene.bodies.push_back(body);
+  return static_cast<BodyIndex>(scene.bodies.size() - 1);
+}
+
 BodyIndex SceneBuilder::box(const std::string& name, model::BodyRole role, const model::Vec3& size,
                             const model::Vec3& at, double mass, double yaw) {
   model::SceneBody body;

@@ -25,6 +25,13 @@ struct SceneBuilder {
                   double edge = 0.04) {
     return box(name, model::BodyRole::Object, {edge, edge, edge}, at, mass);
   }
+  // An articulated fixture from stdlib/robots/fixtures/<file> (e.g. "cabinet.urdf").
+  BodyIndex urdfFixture(const std::string& name, const std::string& file, const model::Vec3& at,
+                        double yaw = 0);
+  // Declares a keypoint on a body (body-frame offset), as a scene's `keypoint k = (...)`.
+  void keypoint(BodyIndex body, const std::string& name, const model::Vec3& offset) {
+    scene.bodies[body].keypoints.emplace_back(domain.symbols.intern(name), offset);
+  }
   // The blocks.btg table: a 1.0 x 1.2 x 0.04 m slab whose top is at z = 0.
   BodyIndex table() { return fixtureBox("table", {1.0, 1.2, 0.04}, {0.5, 0, -0.02}); }
 };

@@ -102,6 +102,7 @@ void World::advance(double dt) {
     double chunk_end = std::min(end, integ.getTime() + kGraspCheckInterval);
     while (integ.getTime() < chunk_end - 1e-12) integ.stepTo(chunk_end);
     impl_->updateGrasps();
+    impl_->updateSwitches();
   }
 }
 
@@ -283,6 +284,7 @@ void World::setJointPositions(BodyIndex robot, const Eigen::VectorXd& q) {
     throw std::invalid_argument("setJointPositions for '" + w.names[robot] + "' needs " +
                                 std::to_string(instance.arm_mobods.size()) + " joint values");
   SimTK::State s = w.state();
+  w.releaseHandle(s, r);
   Eigen::VectorXd clamped = q;
   for (std::size_t i = 0; i < instance.arm_mobods.size(); ++i) {
     clamped[i] = std::clamp(q[i], instance.limits[i].lower, instance.limits[i].upper);
@@ -333,6 +335,7 @@ WorldStatistics World::statistics() const {
 struct WorldSnapshot::Data {
   SimTK::State state;
   std::vector<RobotControl> controls;
+  std::map<BodyIndex, FixtureState> switches;
 };
 
 double WorldSnapshot::time() const { return data_ ? data_->state.getTime() : 0.0; }
@@ -341,6 +344,7 @@ WorldSnapshot World::snapshot() const {
   auto data = std::make_shared<WorldSnapshot::Data>();
   data->state = impl_->state();
   for (const RobotInstance& robot : impl_->robots) data->controls.push_back(robot.control);
+  data->switches = impl_->switches;
   WorldSnapshot out;
   out.data_ = std::move(data);
   return out;
@@ -351,6 +355,7 @@ void World::restore(const WorldSnapshot& snapshot) {
     throw std::invalid_argument("snapshot is empty or from another world");
   for (std::size_t r = 0; r < impl_->robots.size(); ++r)
     impl_->robots[r].control = snapshot.data_->controls[r];
+  impl_->switches = snapshot.data_->switches;
   SimTK::State s = snapshot.data_->state;
   impl_->reinitialize(s);
 }

@@ -161,6 +161,36 @@ class World {
   // the approach direction, yaw `yaw` about the approach axis), closes the fingers on it and welds.
   void placeInHand(BodyIndex robot, BodyIndex object, double yaw = 0);
 
+  // ---- articulated fixtures (URDF fixtures: docs/worlds.md) and switches
+  struct Articulation {
+    std::string joint;             // the URDF joint
+    bool revolute = true;          // else prismatic
+    double position = 0, lower = 0, upper = 0;  // rad or m; `lower` is closed
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();     // world frame; + opens
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();    // a point on the axis, world frame
+  };
+  // The joint that opens the fixture (its first moving URDF joint); nullopt when none.
+  std::optional<Articulation> articulation(BodyIndex fixture) const;
+  // Teleports the articulation to `position` (clamped into its limits), at rest; releases any
+  // hand gripping the fixture's handle.
+  void setArticulation(BodyIndex fixture, double position);
+  // A URDF fixture link's frame in the world (`handle`, `hinge`, `opening`, ...).
+  std::optional<Eigen::Isometry3d> linkPose(BodyIndex fixture, std::string_view link) const;
+  // The fixture's interior: the box of its `inside` link (centre pose, half extents).
+  struct Interior {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+  };
+  std::optional<Interior> interior(BodyIndex fixture) const;
+  // The fixture whose handle the robot's hand grips (closing the gripper on a handle).
+  std::optional<BodyIndex> heldHandle(BodyIndex robot) const;
+  // Switches: fixtures with a `button` (URDF link or scene keypoint). A TCP coming within
+  // 1.5 cm of the button toggles it; it toggles again only after the TCP has left that zone.
+  bool hasSwitch(BodyIndex fixture) const;
+  bool switchedOn(BodyIndex fixture) const;       // false for a fixture without a switch
+  void setSwitchedOn(BodyIndex fixture, bool on);  // scenario set-up
+  std::optional<Eigen::Vector3d> buttonPoint(BodyIndex fixture) const;
+
   WorldStatistics statistics() const;
 
   // ---- snapshots

@@ -48,7 +48,9 @@ bool isMoving(const urdf::Joint& joint) {
          joint.type == urdf::Joint::PRISMATIC;
 }
 
-JointLimit limitOf(const urdf::Joint& joint) {
+}  // namespace
+
+JointLimit jointLimitOf(const urdf::Joint& joint) {
   JointLimit limit;
   if (joint.type == urdf::Joint::CONTINUOUS) {
     limit.lower = -std::numeric_limits<double>::infinity();
@@ -65,11 +67,11 @@ JointLimit limitOf(const urdf::Joint& joint) {
   return limit;
 }
 
-// Adds `link`'s subtree below the already-built mobilized body `parent`.
-void addLinkTree(World::Impl& world, RobotInstance& robot, const urdf::Link& link,
-                 SimTK::MobilizedBody& parent) {
+void addUrdfTree(World::Impl& world, const urdf::ModelInterface& model, const urdf::Link& link,
+                 SimTK::MobilizedBody& parent,
+                 std::map<std::string, SimTK::MobilizedBodyIndex>& link_mobods) {
   for (const urdf::JointSharedPtr& joint : link.child_joints) {
-    urdf::LinkConstSharedPtr child = robot.model->urdf->getLink(joint->child_link_name);
+    urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
     bool moving = isMoving(*joint);
     SimTK::Body::Rigid body(linkMassProperties(*child, moving));
     SimTK::Transform X_PJ = toTransform(joint->parent_to_joint_origin_transform);
@@ -88,9 +90,9 @@ void addLinkTree(World::Impl& world, RobotInstance& robot, const urdf::Link& lin
     } else {
       mobod = SimTK::MobilizedBody::Weld(parent, X_PJ, body, SimTK::Transform());
     }
-    robot.link_mobods[child->name] = mobod.getMobilizedBodyIndex();
+    link_mobods[child->name] = mobod.getMobilizedBodyIndex();
     if (moving) {
-      JointLimit limit = limitOf(*joint);
+      JointLimit limit = jointLimitOf(*joint);
       if (std::isfinite(limit.lower) && std::isfinite(limit.upper))
         SimTK::Force::MobilityLinearStop(world.forces, mobod, SimTK::MobilizerQIndex(0),
                                          std::max(limit.max_effort, 1.0) / kStopCompliance,
@@ -99,9 +101,11 @@ void addLinkTree(World::Impl& world, RobotInstance& robot, const urdf::Link& lin
         SimTK::Force::MobilityLinearDamper(world.forces, mobod, SimTK::MobilizerUIndex(0),
                                            joint->dynamics->damping);
     }
-    addLinkTree(world, robot, *child, mobod);
+    addUrdfTree(world, model, *child, mobod, link_mobods);
   }
 }
+
+namespace {
 
 double bottomOf(const model::SceneBody& body) {
   const model::Vec3& p = body.pose.position;
@@ -162,18 +166,18 @@ bool addRobot(World::Impl& world, BodyIndex index, const model::SceneBody& body,
                                   SimTK::Body::Rigid(linkMassProperties(*root, false)),
                                   SimTK::Transform());
   robot.link_mobods[root->name] = base.getMobilizedBodyIndex();
-  addLinkTree(world, robot, *root, base);
+  addUrdfTree(world, urdf, *root, base, robot.link_mobods);
 
   for (const std::string& name : robot.model->arm_joints) {
     urdf::JointConstSharedPtr joint = urdf.getJoint(name);
     robot.arm_mobods.push_back(robot.link_mobods.at(joint->child_link_name));
     robot.joint_names.push_back(name);
-    robot.limits.push_back(limitOf(*joint));
+    robot.limits.push_back(jointLimitOf(*joint));
   }
   for (const std::string& name : robot.model->gripper_joints) {
     urdf::JointConstSharedPtr joint = urdf.getJoint(name);
     robot.finger_mobods.push_back(robot.link_mobods.at(joint->child_link_name));
-    robot.finger_limits.push_back(limitOf(*joint));
+    robot.finger_limits.push_back(jointLimitOf(*joint));
   }
   if (!robot.model->tcp_link.empty()) robot.tcp_mobod = robot.link_mobods.at(robot.model->tcp_link);
   for (const JointLimit& limit : robot.limits)
@@ -223,11 +227,9 @@ bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body
 bool addFixture(World::Impl& world, BodyIndex index, const model::SceneBody& body,
                 const std::string& name, DiagnosticSink& diags) {
   const Shape& shape = body.shape;
-  if (shape.kind == Shape::Kind::Urdf) {
-    diags.report(DiagnosticKind::SceneNotSimulable, body.span,
-                 {name, "articulated (URDF) fixtures are not simulated yet"});
-    return false;
-  }
+  if (world.keypoint_button.valid())
+    for (const auto& [key, offset] : body.keypoints)
+      if (key == world.keypoint_button) world.switches[index] = FixtureState{};
   if (!positiveSize(shape)) {
     diags.report(DiagnosticKind::SceneNotSimulable, body.span,
                  {name, "its shape has a zero or negative size"});
@@ -246,6 +248,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
   w.options = options;
   w.bodies = scene.bodies;
   w.keypoint_grasp = domain.symbols.find("grasp");
+  w.keypoint_button = domain.symbols.find("button");
   w.robot_of_body.assign(scene.bodies.size(), std::nullopt);
   w.floor_height = 0;
   for (const model::SceneBody& body : scene.bodies) {
@@ -274,7 +277,20 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
         }
         break;
       }
-      case model::BodyRole::Fixture: ok = addFixture(w, i, body, w.names[i], diags) && ok; break;
+      case model::BodyRole::Fixture:
+        if (body.shape.kind == Shape::Kind::Urdf) {
+          auto found = robots.find(body.shape.urdf_path);
+          if (found == robots.end() || !found->second) {
+            diags.report(DiagnosticKind::SceneNotSimulable, body.span,
+                         {w.names[i], "its URDF '" + body.shape.urdf_path + "' did not load"});
+            ok = false;
+          } else {
+            ok = addUrdfFixture(w, i, body, found->second, diags) && ok;
+          }
+        } else {
+          ok = addFixture(w, i, body, w.names[i], diags) && ok;
+        }
+        break;
       case model::BodyRole::Object: ok = addObject(w, i, body, w.names[i], diags) && ok; break;
     }
   }
@@ -304,6 +320,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
       }
   }
 
+  addHandleGrips(w);
   w.system.realizeTopology();
   SimTK::State state = w.system.getDefaultState();
   w.system.realizeModel(state);

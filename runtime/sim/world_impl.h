@@ -11,6 +11,11 @@
 
 #include "runtime/sim/world.h"
 
+namespace urdf {
+class Joint;
+class Link;
+}
+
 namespace btgc::sim {
 
 // A solid that takes part in contact: an object's box (or the box/sphere standing in for its
@@ -46,6 +51,7 @@ struct RobotControl {
   std::optional<BodyIndex> held;
   std::size_t held_weld = 0;     // into World::Impl::welds, when held
   double held_width = 0;         // the held object's width between the fingers
+  std::optional<std::size_t> held_handle;  // into World::Impl::handle_grips, when gripping one
 };
 
 struct RobotInstance {
@@ -72,6 +78,33 @@ struct GraspWeld {
   SimTK::ConstraintIndex constraint;
 };
 
+// The hand gripping a fixture's handle: a Ball constraint between the TCP and the handle link's
+// origin. Articulated parts are moved through it by the arm; the hand keeps its own orientation.
+struct HandleGrip {
+  std::size_t robot = 0;       // into Impl::robots
+  BodyIndex fixture = 0;
+  SimTK::MobilizedBodyIndex handle_mobod;  // the handle link
+  SimTK::ConstraintIndex constraint;
+};
+
+// An articulated fixture built from a URDF (runtime/sim/fixtures.cpp): its links, the joint that
+// opens it, and its interior.
+struct FixtureInstance {
+  std::map<std::string, SimTK::MobilizedBodyIndex> link_mobods;
+  SimTK::MobilizedBodyIndex articulation;  // invalid when nothing moves
+  JointLimit articulation_limit;
+  bool articulation_revolute = true;
+  std::string articulation_joint;
+  std::optional<std::pair<std::string, SimTK::Vec3>> interior;  // link, half extents
+};
+
+// Switches: any fixture with a `button` (a URDF link or a scene keypoint). State that the
+// World's rules change between steps, saved in snapshots.
+struct FixtureState {
+  bool switched_on = false;
+  bool pressed = false;  // a TCP is in the button's press zone (a press toggles on entering it)
+};
+
 struct ObjectInstance {
   SimTK::MobilizedBodyIndex mobod;
   SimTK::Vec3 grasp_point{0};
@@ -93,6 +126,10 @@ struct World::Impl {
   std::vector<std::optional<std::size_t>> robot_of_body;  // scene body -> robots index
   std::map<BodyIndex, ObjectInstance> objects;
   std::vector<GraspWeld> welds;
+  std::map<BodyIndex, FixtureInstance> fixtures;  // URDF fixtures
+  std::vector<HandleGrip> handle_grips;
+  std::map<BodyIndex, FixtureState> switches;     // fixtures with a button
+  Symbol keypoint_button;
   std::vector<ContactSolid> solids;
 
   std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator;
@@ -120,6 +157,16 @@ struct World::Impl {
   double widthBetweenFingers(const SimTK::State& state, std::size_t robot, BodyIndex object) const;
   // Places a held object exactly on its weld frame (after the arm was teleported).
   void followHand(SimTK::State& state, std::size_t robot) const;
+
+  // fixtures.cpp
+  // A fixture link's frame in ground (URDF fixtures); nullopt when it has no such link.
+  std::optional<SimTK::Transform> linkTransform(const SimTK::State& state, BodyIndex fixture,
+                                                const std::string& link) const;
+  std::optional<SimTK::Vec3> buttonPoint(const SimTK::State& state, BodyIndex fixture) const;
+  // Engages a handle grip for a robot whose fingers close around a handle; true if one did.
+  bool gripHandle(std::size_t robot, double width_before, double width_now);
+  void releaseHandle(SimTK::State& state, std::size_t robot);
+  void updateSwitches();  // the press rule, between steps
 };
 
 // world_build.cpp
@@ -129,6 +176,17 @@ bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body
                const std::string& name, DiagnosticSink& diags);
 bool addFixture(World::Impl& world, BodyIndex index, const model::SceneBody& body,
                 const std::string& name, DiagnosticSink& diags);
+// Adds the URDF subtree below `link` under the built mobilized body `parent`: revolute → Pin,
+// prismatic → Slider, fixed → Weld, with joint stops and damping. Records every link's
+// mobilized body.
+void addUrdfTree(World::Impl& world, const urdf::ModelInterface& model, const urdf::Link& link,
+                 SimTK::MobilizedBody& parent,
+                 std::map<std::string, SimTK::MobilizedBodyIndex>& link_mobods);
+// fixtures.cpp: an articulated fixture from its URDF; the handle grips after every robot exists.
+bool addUrdfFixture(World::Impl& world, BodyIndex index, const model::SceneBody& body,
+                    std::shared_ptr<const RobotModel> model, DiagnosticSink& diags);
+void addHandleGrips(World::Impl& world);
+JointLimit jointLimitOf(const urdf::Joint& joint);
 SimTK::Transform scenePose(const model::Pose& pose);
 // The weld variants of one (robot, object) pair: the object's grasp frame (its z against the
 // approach axis) at the TCP, at kGraspYawVariants yaws about the approach axis.
