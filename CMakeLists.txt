@@ -39,7 +39,7 @@ set(BTGC_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 foreach(dir
     compiler/base compiler/diagnostics compiler/ast compiler/parse compiler/model compiler/check
     compiler/plan compiler/emit runtime/bt runtime/sim runtime/arm runtime/sense
-    compiler/ground runtime/trial compiler/lsp compiler/driver tests bench fuzz)
+    compiler/ground runtime/trial compiler/fmt compiler/lsp compiler/driver tests bench fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

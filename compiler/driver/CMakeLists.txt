@@ -37,3 +37,7 @@ target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_tes
 
 # btgc check also loads every scene into the simulator (URDF files, simulable bodies).
 target_link_libraries(btgc_driver PRIVATE btgc_sim)
+
+# btgc fmt (the formatter) and btgc lsp (the language server).
+target_sources(btgc_driver PRIVATE fmt_command.cpp)
+target_link_libraries(btgc_driver PRIVATE btgc_fmt)

@@ -12,6 +12,7 @@
 #include "compiler/driver/driver_context.h"
 #include "compiler/driver/lint_command.h"
 #include "compiler/driver/export_command.h"
+#include "compiler/driver/fmt_command.h"
 #include "compiler/driver/ground_command.h"
 #include "compiler/driver/plan_command.h"
 #include "compiler/driver/run_command.h"
@@ -279,6 +280,26 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
     command->add_option("--tick", options.tick_period, "Simulated seconds between ticks")
         ->type_name("S");
     addCompileFlags(command, options.compile);
+  }
+  {
+    auto [options, command] = registry.add<FmtCommandOptions>(
+        app, "fmt", "Format .btg files canonically (comments kept, meaning unchanged)",
+        "  btgc fmt examples/blocks.btg            (the formatted text on stdout)\n"
+        "  btgc fmt --write examples/*.btg         (rewrite the files that are not formatted)\n"
+        "  btgc fmt --check examples/*.btg         (a diff and exit 1 if one is not formatted)\n",
+        RunFmt);
+    command->add_option("files", options.files, ".btg files to format")
+        ->required()
+        ->type_name("FILE");
+    command->add_flag("--check", options.check,
+                      "Write nothing; print a diff and exit 1 when a file is not formatted");
+    command->add_flag("-w,--write", options.write, "Rewrite the files in place (atomically)");
+    command->add_option("--max-width", options.max_width,
+                        "Wrap literal lists before this column (default 100)")
+        ->type_name("N");
+    addChoice(command, "--color", options.compile.color,
+              {{"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}},
+              "Colour the diagnostics of files with syntax errors");
   }
 }
 

@@ -1,0 +1,116 @@
+// Every .btg file of the repository (examples, stdlib, golden tests, the hostile-input corpus):
+// formatting is idempotent, keeps every token and comment in order, and keeps the meaning: the
+// checked model (or the diagnostics, for files with errors) of the formatted file equals the
+// original's. Files the formatter refuses must have lexical or syntax errors.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compiler/check/check.h"
+#include "compiler/fmt/fmt.h"
+#include "compiler/parse/lex.h"
+#include "compiler/parse/parse.h"
+
+namespace btgc::fmt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> repositoryFiles() {
+  std::vector<fs::path> files;
+  for (const char* dir : {"examples", "stdlib", "tests", "bench"}) {
+    fs::path root = fs::path(BTGC_SOURCE_ROOT) / dir;
+    if (!fs::exists(root)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root))
+      if (entry.is_regular_file() && entry.path().extension() == ".btg")
+        files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> tokenTexts(const std::string& text) {
+  SourceFile source("f", text);
+  DiagnosticSink ignored;
+  std::vector<std::string> texts;
+  for (const parse::Token& t : parse::Lex(source, 0, ignored).tokens)
+    texts.push_back(text.substr(t.begin, t.end - t.begin));
+  return texts;
+}
+
+std::vector<std::string> commentTexts(const std::string& text) {
+  SourceFile source("f", text);
+  DiagnosticSink ignored;
+  std::vector<std::string> texts;
+  for (const ast::Comment& c : parse::Lex(source, 0, ignored).comments) {
+    std::string body = c.text;
+    while (!body.empty() && (body.back() == ' ' || body.back() == '\t' || body.back() == '\r'))
+      body.pop_back();
+    texts.push_back(body);
+  }
+  return texts;
+}
+
+// What the checker makes of `path` when its text is `text`: the model dump, or the diagnostics
+// (code and message; lines move when formatting joins or splits lines).
+std::string meaning(const std::string& path, const std::string& text) {
+  RealFileSystem real;
+  OverlayFileSystem overlay(&real);
+  overlay.set(path, text);
+  CheckOptions options;
+  options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
+  SourceMap sources;
+  DiagnosticSink diagnostics;
+  CheckResult result = Check(path, overlay, sources, options, diagnostics);
+  std::string out = result.domain ? model::dump(*result.domain) : "no model\n";
+  for (const Diagnostic& d : diagnostics.diagnostics())
+    out += std::string(info(d.kind).code) + " " + d.message + "\n";
+  return out;
+}
+
+TEST_CASE("every .btg file of the repository formats idempotently and keeps its meaning") {
+  std::size_t formatted_count = 0, refused = 0, changed = 0;
+  for (const fs::path& path : repositoryFiles()) {
+    CAPTURE(path.string());
+    const std::string text = readFile(path);
+    SourceMap sources;
+    FileId file = sources.add(path.string(), text);
+    DiagnosticSink diagnostics;
+    std::optional<std::string> formatted = Format(sources, file, FormatOptions{}, diagnostics);
+    if (!formatted) {
+      ++refused;
+      DiagnosticSink parse_diagnostics;
+      Parse(sources, file, ParseOptions{}, parse_diagnostics);
+      CHECK(parse_diagnostics.hasErrors());
+      continue;
+    }
+    ++formatted_count;
+    if (*formatted != text) ++changed;
+    CHECK(Format(*formatted) == *formatted);
+    CHECK(tokenTexts(*formatted) == tokenTexts(text));
+    CHECK(commentTexts(*formatted) == commentTexts(text));
+    CHECK(meaning(path.string(), *formatted) == meaning(path.string(), text));
+    // The edits an editor would apply give the same text.
+    std::string applied = text;
+    std::vector<TextEdit> edits = FormattingEdits(text, *formatted);
+    for (auto it = edits.rbegin(); it != edits.rend(); ++it)
+      applied.replace(it->begin, it->end - it->begin, it->replacement);
+    CHECK(applied == *formatted);
+  }
+  MESSAGE(formatted_count << " files formatted (" << changed << " changed), " << refused
+                          << " refused for syntax errors");
+  CHECK(formatted_count >= 150);
+}
+
+}  // namespace
+}  // namespace btgc::fmt
