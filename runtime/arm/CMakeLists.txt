@@ -13,7 +13,8 @@ set(arm_test_libs btgc_arm_kinematics)
 # The primitives and the policy runner act on the simulated world.
 if(TARGET btgc_sim)
   add_library(btgc_arm STATIC
-    arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp policy_runner.cpp)
+    arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp fixture_primitives.cpp
+    policy_runner.cpp)
   target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
   list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
                         arm_run_context_test.cpp)
@@ -27,7 +28,7 @@ if(TARGET btgc_sim)
   endif()
   # The end-to-end policy tests read the std templates and scenes through the checker.
   if(TARGET btgc_check)
-    list(APPEND arm_tests policy_runner_test.cpp)
+    list(APPEND arm_tests policy_runner_test.cpp fixture_primitives_test.cpp)
     list(APPEND arm_test_libs btgc_check)
   endif()
 endif()

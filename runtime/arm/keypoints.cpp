@@ -36,6 +36,8 @@ std::optional<Eigen::Vector3d> keypoint(const EvaluationContext& context, sim::B
         return pose * Eigen::Vector3d(offset[0], offset[1], offset[2]);
     }
   }
+  // A URDF fixture's links are its keypoints (a handle moves with its door).
+  if (auto link = world.linkPose(body, name)) return link->translation();
   const Eigen::Vector3d centre = pose.translation();
   if (name == "center") return centre;
   if (name == "top" || name == "bottom") {
@@ -61,6 +63,31 @@ std::optional<Eigen::Vector3d> placePoint(const EvaluationContext& context, sim:
   const auto bottom = keypoint(context, held, "bottom", error);
   if (!top || !grasp || !bottom) return std::nullopt;
   return above(*top, grasp->z() - bottom->z());
+}
+
+}  // namespace btgc::arm
+
+namespace btgc::arm {
+
+std::optional<Eigen::Vector3d> insidePoint(const EvaluationContext& context, sim::BodyIndex held,
+                                           sim::BodyIndex container, std::string* error) {
+  const auto interior = context.world.interior(container);
+  if (!interior) return placePoint(context, held, container, error);
+  const auto grasp = keypoint(context, held, "grasp", error);
+  const auto bottom = keypoint(context, held, "bottom", error);
+  if (!grasp || !bottom) return std::nullopt;
+  const Eigen::Vector3d floor =
+      interior->pose * Eigen::Vector3d(0, 0, -interior->half_extents.z());
+  return above(floor, grasp->z() - bottom->z());
+}
+
+Eigen::Vector3d outOf(const EvaluationContext& context, sim::BodyIndex container,
+                      const Eigen::Vector3d& p, double distance) {
+  const auto interior = context.world.interior(container);
+  const auto opening = context.world.linkPose(container, "opening");
+  if (!interior || !opening) return above(p, distance);
+  const Eigen::Vector3d out = opening->translation() - interior->pose.translation();
+  return p + distance * out.normalized();
 }
 
 }  // namespace btgc::arm

@@ -39,4 +39,13 @@ Eigen::Vector3d above(const Eigen::Vector3d& p, double distance);
 std::optional<Eigen::Vector3d> placePoint(const EvaluationContext& context, sim::BodyIndex held,
                                           sim::BodyIndex surface, std::string* error);
 
+// inside_point(x, c): where the hand goes for the held x to stand on the floor of c's interior
+// (a URDF fixture's `inside` box); for a body without an interior, place_point(x, c).
+std::optional<Eigen::Vector3d> insidePoint(const EvaluationContext& context, sim::BodyIndex held,
+                                           sim::BodyIndex container, std::string* error);
+// out_of(c, p, d): p moved d out of c's opening (from the interior's centre towards its
+// `opening` link: out of a cabinet's front, up out of a drawer); above(p, d) without one.
+Eigen::Vector3d outOf(const EvaluationContext& context, sim::BodyIndex container,
+                      const Eigen::Vector3d& p, double distance);
+
 }  // namespace btgc::arm

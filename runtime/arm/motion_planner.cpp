@@ -51,6 +51,44 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
   return plan;
 }
 
+MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_start,
+                             const std::vector<Eigen::Isometry3d>& waypoints,
+                             const MotionOptions& options) {
+  MotionPlan plan;
+  plan.straight_line = false;
+  if (waypoints.empty()) {
+    plan.reason = "the path has no waypoints";
+    return plan;
+  }
+  plan.target = waypoints.back();
+  std::vector<JointVector> knots{q_start};
+  IkOptions ik = options.ik;
+  ik.restarts = 0;
+  Eigen::Isometry3d previous = chain.tipPose(q_start);
+  double length = 0, turn = 0;
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    length += positionError(previous, waypoints[k]);
+    turn += orientationError(previous, waypoints[k]);
+    previous = waypoints[k];
+    IkResult solved = solveIk(chain, waypoints[k], knots.back(), ik);
+    if (!solved.ok || (solved.q - knots.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
+      plan.final_ik = solved;
+      plan.reason = "the path leaves the arm's workspace " +
+                    std::to_string(static_cast<int>(std::lround(length * 1000))) + " mm along" +
+                    (solved.ok ? std::string(": the arm would have to flip its configuration")
+                               : ": " + solved.reason);
+      return plan;
+    }
+    knots.push_back(solved.q);
+    if (k + 1 == waypoints.size()) plan.final_ik = solved;
+  }
+  const double paced = std::max(1.875 * length / options.limits.max_tcp_speed,
+                                1.875 * turn / options.max_rotation_speed);
+  plan.trajectory.append(chain, JointPath(std::move(knots)), options.limits, paced);
+  plan.ok = true;
+  return plan;
+}
+
 double planCost(const KinematicChain& chain, const JointVector& q_start, const MotionPlan& plan,
                 const MotionOptions& options) {
   const JointVector& q = plan.trajectory.finalConfiguration();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "runtime/arm/ik.h"
 #include "runtime/arm/trajectory.h"
@@ -40,6 +41,13 @@ struct MotionPlan {
 // slerped). Fails when a waypoint has no IK solution or needs a joint jump.
 MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_start,
                             const Eigen::Isometry3d& target, const MotionOptions& options = {});
+
+// The hand through `waypoints` (poses in the base frame, in order, each a short step from the
+// previous: an arc is given as its chords), IK warm-started waypoint to waypoint, one spline.
+// Fails like planStraightLine. Used for the fixture motions (a door's arc).
+MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_start,
+                             const std::vector<Eigen::Isometry3d>& waypoints,
+                             const MotionOptions& options = {});
 
 // How good a plan's end posture is: its limit proximity plus motion_weight × |q_end − q_start|².
 // Lower is better; used to choose among alternative goals.

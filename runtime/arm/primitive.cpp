@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "runtime/arm/fixture_primitives.h"
 #include "runtime/arm/keypoints.h"
 #include "runtime/arm/motion_primitives.h"
 
@@ -138,6 +139,36 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                  const auto p = placePoint(c, a[0].body, a[1].body, e);
                  if (!p) return std::nullopt;
                  return Value::ofPoint(*p);
+               }));
+
+  // Articulated fixtures and switches (stdlib/std/household.btg).
+  registry.add("swing", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("swing", a, {K::Body, K::Point, K::Point, K::Number}, e)) return nullptr;
+                 return makeSwing(a[0].body, a[2].point, a[3].number);
+               }));
+  registry.add("pull", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("pull", a, {K::Body, K::Point, K::Number}, e)) return nullptr;
+                 return makePull(a[0].body, a[2].number, true);
+               }));
+  registry.add("push", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("push", a, {K::Body, K::Point, K::Number}, e)) return nullptr;
+                 return makePull(a[0].body, a[2].number, false);
+               }));
+  registry.add("press", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("press", a, {K::Body, K::Point}, e)) return nullptr;
+                 return makePress(a[0].body, a[1].point);
+               }));
+  registry.add("inside_point", value([](const Args& a, const EvaluationContext& c,
+                                        std::string* e) -> std::optional<Value> {
+                 if (!expect("inside_point", a, {K::Body, K::Body}, e)) return std::nullopt;
+                 const auto p = insidePoint(c, a[0].body, a[1].body, e);
+                 if (!p) return std::nullopt;
+                 return Value::ofPoint(*p);
+               }));
+  registry.add("out_of", value([](const Args& a, const EvaluationContext& c,
+                                  std::string* e) -> std::optional<Value> {
+                 if (!expect("out_of", a, {K::Body, K::Point, K::Number}, e)) return std::nullopt;
+                 return Value::ofPoint(outOf(c, a[0].body, a[1].point, a[2].number));
                }));
 }
 

@@ -5,14 +5,14 @@
 namespace btgc::arm {
 namespace {
 
-TEST_CASE("the standard registry names every primitive of std/manipulation.btg") {
+TEST_CASE("the standard registry names the primitives of std/manipulation.btg and household.btg") {
   const PrimitiveRegistry& registry = standardPrimitives();
-  CHECK(registry.names() == std::vector<std::string>{"above", "close", "lift", "open",
-                                                     "place_point", "reach", "retreat", "wait"});
-  for (const char* step : {"open", "close", "reach", "lift", "retreat", "wait"})
+  for (const char* step : {"open", "close", "reach", "lift", "retreat", "wait", "swing", "pull",
+                           "push", "press"})
     CHECK(registry.find(step)->make_step);
-  for (const char* value : {"above", "place_point"}) CHECK(registry.find(value)->compute);
-  CHECK(registry.find("pull") == nullptr);
+  for (const char* value : {"above", "place_point", "inside_point", "out_of"})
+    CHECK(registry.find(value)->compute);
+  CHECK(registry.find("no_such_primitive") == nullptr);
 }
 
 TEST_CASE("step factories check their arguments and say what they expected") {

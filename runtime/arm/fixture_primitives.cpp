@@ -1,0 +1,141 @@
+#include "runtime/arm/fixture_primitives.h"
+
+#include <cmath>
+#include <vector>
+
+#include "runtime/arm/hand_motion.h"
+
+namespace btgc::arm {
+namespace {
+
+constexpr double kChord = 3 * M_PI / 180;  // rad per waypoint along a door's arc
+constexpr double kSlideStep = 0.01;        // m per waypoint along a drawer's slide
+
+// The articulation of the fixture whose handle the robot grips, or a reason why there is none.
+std::optional<sim::World::Articulation> grippedArticulation(const sim::World& world,
+                                                            sim::BodyIndex robot,
+                                                            std::string* reason) {
+  const auto fixture = world.heldHandle(robot);
+  if (!fixture) {
+    *reason = "the hand grips no handle (close the gripper on one first)";
+    return std::nullopt;
+  }
+  auto joint = world.articulation(*fixture);
+  if (!joint) *reason = "'" + world.name(*fixture) + "' has no moving part";
+  return joint;
+}
+
+// A path of TCP poses from the current one, each made by `transform(k)` (world frame).
+class FixtureMotion : public HandMotion {
+ public:
+  using HandMotion::HandMotion;
+
+ protected:
+  // The world-frame TCP poses after the start, or nullopt with *reason.
+  virtual std::optional<std::vector<Eigen::Isometry3d>> path(const sim::World& world,
+                                                              const Eigen::Isometry3d& start,
+                                                              std::string* reason) = 0;
+
+  MotionPlan planMotion(const sim::World& world, const JointVector& q0) override {
+    MotionPlan plan;
+    const Eigen::Isometry3d start = arm().base * arm().chain.tipPose(q0);
+    auto poses = path(world, start, &plan.reason);
+    if (!poses) return plan;
+    std::vector<Eigen::Isometry3d> in_base;
+    for (const Eigen::Isometry3d& pose : *poses) in_base.push_back(arm().toBase(pose));
+    return planCartesianPath(arm().chain, q0, in_base, options().motion);
+  }
+};
+
+class Swing : public FixtureMotion {
+ public:
+  Swing(sim::BodyIndex robot, const Eigen::Vector3d& hinge, double angle)
+      : FixtureMotion("swing", robot), hinge_(hinge), angle_(angle) {}
+
+ protected:
+  std::optional<std::vector<Eigen::Isometry3d>> path(const sim::World& world,
+                                                      const Eigen::Isometry3d& start,
+                                                      std::string* reason) override {
+    auto joint = grippedArticulation(world, robot(), reason);
+    if (!joint) return std::nullopt;
+    if (!joint->revolute) {
+      *reason = "the gripped part slides; use pull or push";
+      return std::nullopt;
+    }
+    const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(angle_) / kChord)));
+    std::vector<Eigen::Isometry3d> poses;
+    for (int k = 1; k <= chords; ++k) {
+      const Eigen::AngleAxisd turn(angle_ * k / chords, joint->axis);
+      Eigen::Isometry3d pose = start;
+      pose.translation() = hinge_ + turn * (start.translation() - hinge_);
+      poses.push_back(pose);  // the hand keeps its orientation; the handle turns in the grip
+    }
+    return poses;
+  }
+
+ private:
+  Eigen::Vector3d hinge_;
+  double angle_;
+};
+
+class Slide : public FixtureMotion {
+ public:
+  Slide(sim::BodyIndex robot, double distance, bool out)
+      : FixtureMotion(out ? "pull" : "push", robot), distance_(distance), out_(out) {}
+
+ protected:
+  std::optional<std::vector<Eigen::Isometry3d>> path(const sim::World& world,
+                                                      const Eigen::Isometry3d& start,
+                                                      std::string* reason) override {
+    auto joint = grippedArticulation(world, robot(), reason);
+    if (!joint) return std::nullopt;
+    if (joint->revolute) {
+      *reason = "the gripped part turns on a hinge; use swing";
+      return std::nullopt;
+    }
+    const Eigen::Vector3d direction = (out_ ? 1.0 : -1.0) * joint->axis;
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(distance_) / kSlideStep)));
+    std::vector<Eigen::Isometry3d> poses;
+    for (int k = 1; k <= steps; ++k) {
+      Eigen::Isometry3d pose = start;
+      pose.translation() += direction * (distance_ * k / steps);
+      poses.push_back(pose);
+    }
+    return poses;
+  }
+
+ private:
+  double distance_;
+  bool out_;
+};
+
+class Press : public HandMotion {
+ public:
+  Press(sim::BodyIndex robot, const Eigen::Vector3d& target)
+      : HandMotion("press", robot), target_(target) {}
+
+ protected:
+  MotionPlan planMotion(const sim::World&, const JointVector& q0) override {
+    Eigen::Isometry3d goal = arm().base * arm().chain.tipPose(q0);
+    goal.translation() = target_;
+    return planStraightLine(arm().chain, q0, arm().toBase(goal), options().motion);
+  }
+
+ private:
+  Eigen::Vector3d target_;
+};
+
+}  // namespace
+
+std::unique_ptr<PrimitiveStep> makeSwing(sim::BodyIndex robot, const Eigen::Vector3d& hinge,
+                                         double angle) {
+  return std::make_unique<Swing>(robot, hinge, angle);
+}
+std::unique_ptr<PrimitiveStep> makePull(sim::BodyIndex robot, double distance, bool out) {
+  return std::make_unique<Slide>(robot, distance, out);
+}
+std::unique_ptr<PrimitiveStep> makePress(sim::BodyIndex robot, const Eigen::Vector3d& target) {
+  return std::make_unique<Press>(robot, target);
+}
+
+}  // namespace btgc::arm

@@ -1,0 +1,140 @@
+// The household policy templates on a cabinet and a drawer chest (stdlib/std/household.btg over
+// stdlib/robots/fixtures/*.urdf): opening and closing a door, putting a block into a cabinet
+// (which a closed door physically prevents), pulling a drawer, pressing a switch.
+#include <doctest/doctest.h>
+
+#include "compiler/check/check.h"
+#include "runtime/arm/motion_primitives.h"
+#include "runtime/arm/policy_runner.h"
+
+namespace btgc::arm {
+namespace {
+
+const char* kSource = R"(domain fixture_policies;
+import "std/household.btg";
+
+policy pull_drawer(r: arm, c: container) {
+  open(r);
+  reach(r, above(c.handle, 8cm), 0deg);
+  reach(r, c.handle, 0deg);
+  close(r);
+  pull(r, c.handle, 20cm);
+  open(r);
+  retreat(r, 8cm);
+}
+
+scene kitchen {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.4m, 4cm) at (0.5, 0, -0.02);
+  fixture cabinet: container = urdf("robots/fixtures/cabinet.urdf") at (0.62, 0, 0);
+  fixture chest: container = urdf("robots/fixtures/drawer.urdf") at (0.72, 0.45, 0) yaw 0deg;
+  fixture lamp: device = box(8cm, 8cm, 20cm) at (0.4, -0.4, 0.1) keypoint button = (0, 0, 10cm);
+  object a: block = box(4cm, 4cm, 4cm) at (0.35, 0.3, 0.02) mass 0.1kg;
+}
+)";
+
+struct Kitchen {
+  SourceMap sources;
+  DiagnosticSink diagnostics;
+  std::shared_ptr<const model::Domain> domain;
+  const model::Scene* scene = nullptr;
+  std::unique_ptr<sim::World> world;
+  sim::BodyIndex panda = 0, cabinet = 0, chest = 0, lamp = 0, a = 0;
+
+  Kitchen() {
+    RealFileSystem real;
+    OverlayFileSystem fs(&real);
+    fs.set("/virtual/fixture_policies.btg", kSource);
+    CheckOptions options;
+    options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
+    domain = Check("/virtual/fixture_policies.btg", fs, sources, options, diagnostics).domain;
+    for (const Diagnostic& d : diagnostics.diagnostics()) MESSAGE(d.message);
+    REQUIRE(domain);
+    scene = &domain->scenes.at(0);
+    sim::RobotModels robots = sim::loadSceneRobots(*scene, fs, sources, diagnostics);
+    world = sim::World::build(*domain, *scene, robots, diagnostics);
+    for (const Diagnostic& d : diagnostics.diagnostics()) MESSAGE(d.message);
+    REQUIRE(world);
+    panda = *world->findBody("panda");
+    cabinet = *world->findBody("cabinet");
+    chest = *world->findBody("chest");
+    lamp = *world->findBody("lamp");
+    a = *world->findBody("a");
+  }
+  PolicyReport run(const char* name, std::vector<sim::BodyIndex> objects) {
+    PolicyRunner runner(*domain, *scene, domain->policies.at(*domain->findPolicy(name)),
+                        PolicyBinding{std::move(objects), {}});
+    PolicyReport report = runner.runToCompletion(*world);
+    MESSAGE(describe(report));
+    return report;
+  }
+  double door() const { return world->articulation(cabinet)->position; }
+  bool aInside() const {
+    const sim::World::Interior inside = *world->interior(cabinet);
+    const Eigen::Vector3d local = inside.pose.inverse() * world->pose(a).translation();
+    return (local.cwiseAbs() - inside.half_extents).maxCoeff() < 0;
+  }
+};
+
+TEST_CASE("open_door swings the cabinet door open; it stays; close_door shuts it") {
+  Kitchen k;
+  REQUIRE(k.run("open_door", {k.panda, k.cabinet}).status == StepStatus::Success);
+  k.world->settle(1.0);
+  const double opened = k.door();
+  CHECK(opened > 80 * M_PI / 180);
+  CHECK(opened < 100 * M_PI / 180);
+  CHECK_FALSE(k.world->heldHandle(k.panda));
+  REQUIRE(k.run("close_door", {k.panda, k.cabinet}).status == StepStatus::Success);
+  k.world->settle(0.5);
+  CHECK(k.door() < 5 * M_PI / 180);
+}
+
+TEST_CASE("put_inside: a closed door blocks the block; through the open door it goes in") {
+  Kitchen k;
+  REQUIRE(k.run("top_grasp", {k.panda, k.a}).status == StepStatus::Success);
+  REQUIRE(k.world->heldObject(k.panda) == k.a);
+  const PolicyReport blocked = k.run("put_inside", {k.panda, k.a, k.cabinet});
+  CHECK(blocked.status == StepStatus::Failure);
+  // The block meets the door on the way in: the arm stalls against it.
+  CHECK(blocked.reason.find("step 2 reach") == 0);
+  CHECK((blocked.reason.find("blocked") != std::string::npos ||
+         blocked.reason.find("timed out") != std::string::npos));
+  CHECK_FALSE(k.aInside());
+  CHECK(k.door() < 0.05);
+
+  Kitchen open;
+  open.world->setArticulation(open.cabinet, M_PI / 2);
+  REQUIRE(open.run("top_grasp", {open.panda, open.a}).status == StepStatus::Success);
+  REQUIRE(open.run("put_inside", {open.panda, open.a, open.cabinet}).status == StepStatus::Success);
+  open.world->settle(0.5);
+  CHECK(open.aInside());
+  CHECK_FALSE(open.world->heldObject(open.panda));
+}
+
+TEST_CASE("a drawer is pulled out by its handle; press_switch turns a lamp on") {
+  Kitchen k;
+  REQUIRE(k.run("pull_drawer", {k.panda, k.chest}).status == StepStatus::Success);
+  k.world->settle(0.5);
+  CHECK(k.world->articulation(k.chest)->position == doctest::Approx(0.2).epsilon(0.1));
+  CHECK_FALSE(k.world->switchedOn(k.lamp));
+  REQUIRE(k.run("press_switch", {k.panda, k.lamp}).status == StepStatus::Success);
+  CHECK(k.world->switchedOn(k.lamp));
+}
+
+TEST_CASE("swing and pull need a gripped handle, of the right kind") {
+  Kitchen k;
+  std::string error;
+  const PrimitiveRegistry& registry = standardPrimitives();
+  ArmRunContext context;
+  auto swing = registry.find("swing")->make_step(
+      {Value::ofBody(k.panda), Value::ofPoint({0.4, 0, 0.3}), Value::ofPoint({0.46, -0.2, 0.2}),
+       Value::ofNumber(1.0)},
+      &error);
+  REQUIRE(swing);
+  CHECK(swing->start(*k.world, context) == StepStatus::Failure);
+  CHECK(swing->outcome().reason ==
+        "swing: the hand grips no handle (close the gripper on one first)");
+}
+
+}  // namespace
+}  // namespace btgc::arm
