@@ -11,6 +11,7 @@
 #include "compiler/driver/check_command.h"
 #include "compiler/driver/driver_context.h"
 #include "compiler/driver/lint_command.h"
+#include "compiler/driver/lsp_command.h"
 #include "compiler/driver/export_command.h"
 #include "compiler/driver/fmt_command.h"
 #include "compiler/driver/ground_command.h"
@@ -300,6 +301,21 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
     addChoice(command, "--color", options.compile.color,
               {{"auto", ColorMode::Auto}, {"always", ColorMode::Always}, {"never", ColorMode::Never}},
               "Colour the diagnostics of files with syntax errors");
+  }
+  {
+    auto [options, command] = registry.add<LspCommandOptions>(
+        app, "lsp", "Serve the Language Server Protocol on stdin/stdout (for editors)",
+        "  btgc lsp                 (started by the editor; see docs/editors.md)\n"
+        "  btgc lsp -I vendor/btg   (an extra import directory)\n",
+        RunLsp);
+    command->add_option("-I,--import-dir", options.import_dirs,
+                        "Search DIR for imports, after the importing file's folder (repeatable)")
+        ->type_name("DIR")
+        ->allow_extra_args(false);
+    command->add_option("--debounce", options.debounce_ms,
+                        "Milliseconds without edits before diagnostics are published (default 30)")
+        ->type_name("MS");
+    command->add_flag("--stdio", options.stdio, "Use stdin/stdout (the default and only transport)");
   }
 }
 

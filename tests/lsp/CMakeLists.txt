@@ -1,0 +1,17 @@
+# Language-server tests (added from compiler/lsp/CMakeLists.txt):
+# - golden sessions: sessions/NAME.session in, sessions/NAME.expected out, one ctest each;
+# - the random-edit test: thousands of seeded edits through a Session;
+# - the npm tests: a real LSP client (vscode-jsonrpc) driving `btgc lsp`, and the TextMate
+#   grammar tokenising sample files (vscode-textmate + vscode-oniguruma).
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+add_executable(btgc_lsp_session_test session_test.cpp)
+target_link_libraries(btgc_lsp_session_test PRIVATE btgc_lsp nlohmann_json::nlohmann_json)
+target_compile_definitions(btgc_lsp_session_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+
+file(GLOB lsp_sessions CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sessions/*.session")
+foreach(session ${lsp_sessions})
+  get_filename_component(name "${session}" NAME_WE)
+  add_test(NAME "lsp: session ${name}" COMMAND btgc_lsp_session_test "${session}")
+  set_tests_properties("lsp: session ${name}" PROPERTIES LABELS lsp TIMEOUT 60)
+endforeach()
