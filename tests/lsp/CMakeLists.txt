@@ -15,3 +15,10 @@ foreach(session ${lsp_sessions})
   add_test(NAME "lsp: session ${name}" COMMAND btgc_lsp_session_test "${session}")
   set_tests_properties("lsp: session ${name}" PROPERTIES LABELS lsp TIMEOUT 60)
 endforeach()
+
+# Thousands of seeded random edits through a Session (see the file for what is checked).
+add_executable(btgc_lsp_edit_fuzz_test edit_fuzz_test.cpp)
+target_link_libraries(btgc_lsp_edit_fuzz_test PRIVATE btgc_lsp doctest::doctest nlohmann_json::nlohmann_json)
+target_compile_definitions(btgc_lsp_edit_fuzz_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
+add_test(NAME "lsp: random edits" COMMAND btgc_lsp_edit_fuzz_test)
+set_tests_properties("lsp: random edits" PROPERTIES LABELS lsp TIMEOUT 120)
