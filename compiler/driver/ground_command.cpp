@@ -157,6 +157,9 @@ int RunGround(const GroundCommandOptions& options, DriverContext& context) {
   ground_options.llm.endpoint = options.llm_endpoint;
   ground_options.llm.model = options.llm_model;
   if (const char* key = std::getenv("OPENAI_API_KEY")) ground_options.llm.api_key = key;
+  ground_options.llm.fs = &context.fs;  // answers are checked against the input they edit
+  ground_options.llm.root = options.file;
+  ground_options.llm.import_paths = context.checkOptions(options.compile).import_paths;
   ground_options.stop = &g_interrupted;
   if (options.trace) ground_options.trace = &context.err;
 

@@ -11,6 +11,7 @@
 #include "compiler/ground/cache.h"
 #include "compiler/ground/completeness.h"
 #include "compiler/ground/grounding_context.h"
+#include "compiler/ground/llm_proposer.h"
 #include "compiler/ground/proposer.h"
 #include "compiler/ground/verifier.h"
 
@@ -244,9 +245,9 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
                     ProgressSink* progress, VerifiedCache* cache) {
   GroundingContext ctx(domain, runner, options, progress);
   ctx.trace_sink = options.trace;
-  if (options.proposer == ProposerKind::Llm)
-    throw std::invalid_argument("the llm proposer is not available in this build yet");
-  std::unique_ptr<ModelProposer> proposer = makeContextualProposer();
+  std::unique_ptr<ModelProposer> proposer = options.proposer == ProposerKind::Llm
+                                                ? makeLlmProposer(options.llm)
+                                                : makeContextualProposer();
   restoreFromCache(ctx, cache);
   ctx.report("sense", "initial states");
   senseInitialStates(ctx);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/base/file_system.h"
 #include "compiler/ground/evidence.h"
 #include "compiler/ground/schema.h"
 #include "compiler/ground/trial.h"
@@ -36,6 +37,11 @@ struct LlmOptions {
   std::string api_key;   // from OPENAI_API_KEY; empty: no Authorization header
   int max_retries = 3;   // answers that do not check are sent back with the diagnostics
   double timeout_seconds = 120;
+  // The input, so that an answer is checked by the front end in place of the declarations it
+  // replaces: the root file as read through `fs`, and the import search path.
+  const FileSystem* fs = nullptr;
+  std::string root;
+  std::vector<std::string> import_paths;
 };
 
 struct GroundOptions {
