@@ -79,19 +79,29 @@ json textEdit(const FeatureContext& context, Span span, const std::string& text)
 
 // ---------- positions
 
-json FeatureContext::range(Span span) const {
-  const std::string& text = analysis.sources.file(span.file).text();
-  LineMap lines(text);
-  Position a = lines.positionOf(span.begin), b = lines.positionOf(span.end);
-  return {{"start", {{"line", a.line}, {"character", a.character}}},
-          {"end", {{"line", b.line}, {"character", b.character}}}};
+const LineMap& FeatureContext::linesOf(FileId file) const {
+  std::shared_ptr<LineMap>& lines = line_maps_[file];
+  if (!lines) lines = std::make_shared<LineMap>(analysis.sources.file(file).text());
+  return *lines;
 }
 
-json FeatureContext::range(std::uint32_t begin, std::uint32_t end) const {
-  LineMap lines(document.text);
+const LineMap& FeatureContext::documentLines() const {
+  if (!document_lines_) document_lines_ = std::make_shared<LineMap>(document.text);
+  return *document_lines_;
+}
+
+namespace {
+json rangeJson(const LineMap& lines, std::uint32_t begin, std::uint32_t end) {
   Position a = lines.positionOf(begin), b = lines.positionOf(end);
   return {{"start", {{"line", a.line}, {"character", a.character}}},
           {"end", {{"line", b.line}, {"character", b.character}}}};
+}
+}  // namespace
+
+json FeatureContext::range(Span span) const { return rangeJson(linesOf(span.file), span.begin, span.end); }
+
+json FeatureContext::range(std::uint32_t begin, std::uint32_t end) const {
+  return rangeJson(documentLines(), begin, end);
 }
 
 json FeatureContext::location(Span span) const {
@@ -99,9 +109,8 @@ json FeatureContext::location(Span span) const {
 }
 
 std::uint32_t FeatureContext::offset(const json& position) const {
-  LineMap lines(document.text);
-  return lines.offsetOf({position.at("line").get<std::uint32_t>(),
-                         position.at("character").get<std::uint32_t>()});
+  return documentLines().offsetOf({position.at("line").get<std::uint32_t>(),
+                                   position.at("character").get<std::uint32_t>()});
 }
 
 // ---------- diagnostics

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,9 @@ inline constexpr int kInvalidParams = -32602;
 inline constexpr int kRequestFailed = -32803;
 
 struct FeatureContext {
+  FeatureContext(const Analysis& a, const Document& d, std::function<std::string(const std::string&)> uris)
+      : analysis(a), document(d), uri_of_path(std::move(uris)) {}
+
   const Analysis& analysis;
   const Document& document;
   std::function<std::string(const std::string& path)> uri_of_path;
@@ -33,6 +38,13 @@ struct FeatureContext {
   json location(Span span) const;  // an LSP Location
   std::uint32_t offset(const json& position) const;  // in the document
   json range(std::uint32_t begin, std::uint32_t end) const;  // offsets in the document
+
+ private:
+  // Line starts, computed once per file and request (a publication converts every diagnostic).
+  const LineMap& linesOf(FileId file) const;
+  const LineMap& documentLines() const;
+  mutable std::map<FileId, std::shared_ptr<LineMap>> line_maps_;
+  mutable std::shared_ptr<LineMap> document_lines_;
 };
 
 // The diagnostics of the document's own file, as publishDiagnostics wants them.

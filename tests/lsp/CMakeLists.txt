@@ -22,3 +22,19 @@ target_link_libraries(btgc_lsp_edit_fuzz_test PRIVATE btgc_lsp doctest::doctest 
 target_compile_definitions(btgc_lsp_edit_fuzz_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 add_test(NAME "lsp: random edits" COMMAND btgc_lsp_edit_fuzz_test)
 set_tests_properties("lsp: random edits" PROPERTIES LABELS lsp TIMEOUT 120)
+
+# The npm tests (node from Debian's nodejs; dependencies from tests/lsp/package-lock.json,
+# installed once into the build tree). Skipped, with a message, only where node is missing.
+set(lsp_node_dir "${CMAKE_CURRENT_BINARY_DIR}/node")
+add_test(NAME "lsp: end-to-end with vscode-languageserver-protocol"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh" "${lsp_node_dir}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/e2e.test.js")
+set_tests_properties("lsp: end-to-end with vscode-languageserver-protocol" PROPERTIES
+    LABELS lsp TIMEOUT 180 SKIP_RETURN_CODE 77
+    ENVIRONMENT "BTGC=$<TARGET_FILE:btgc>;BTGC_SOURCE_ROOT=${BTGC_SOURCE_ROOT}")
+add_test(NAME "lsp: TextMate grammar with vscode-textmate"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh" "${lsp_node_dir}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/textmate.test.js")
+set_tests_properties("lsp: TextMate grammar with vscode-textmate" PROPERTIES
+    LABELS lsp TIMEOUT 180 SKIP_RETURN_CODE 77
+    ENVIRONMENT "BTGC_SOURCE_ROOT=${BTGC_SOURCE_ROOT}")
