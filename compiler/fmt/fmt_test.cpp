@@ -55,7 +55,7 @@ TEST_CASE("policies, scenes and tasks") {
         "}\n");
 }
 
-TEST_CASE("consecutive predicates align their sense bindings; a blank line ends the run") {
+TEST_CASE("consecutive predicates align their sense bindings, and a blank line ends the run") {
   CHECK(format("predicate On(x: movable, s: surface) sense resting_on(x, s);\n"
                "predicate Clear(s: surface) sense nothing_on(s);\n"
                "\n\n\n"
