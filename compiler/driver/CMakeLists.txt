@@ -41,3 +41,4 @@ target_link_libraries(btgc_driver PRIVATE btgc_sim)
 # btgc fmt (the formatter) and btgc lsp (the language server).
 target_sources(btgc_driver PRIVATE fmt_command.cpp lsp_command.cpp)
 target_link_libraries(btgc_driver PRIVATE btgc_fmt btgc_lsp)
+target_sources(btgc_driver_test PRIVATE fmt_command_test.cpp)

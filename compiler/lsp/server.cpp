@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <deque>
 #include <istream>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <thread>
@@ -15,20 +16,28 @@ namespace btgc::lsp {
 
 int RunServer(std::istream& in, std::ostream& out, const ServerOptions& options) {
   Session session(options);
-  std::mutex mutex;
-  std::condition_variable arrived;
-  std::deque<std::string> queue;
-  bool end_of_input = false;
+  // Shared with the reader thread, which may outlive this function (see the end).
+  struct Inbox {
+    std::mutex mutex;
+    std::condition_variable arrived;
+    std::deque<std::string> queue;
+    bool end_of_input = false;
+  };
+  auto inbox = std::make_shared<Inbox>();
+  std::mutex& mutex = inbox->mutex;
+  std::condition_variable& arrived = inbox->arrived;
+  std::deque<std::string>& queue = inbox->queue;
+  bool& end_of_input = inbox->end_of_input;
 
-  std::thread reader([&] {
+  std::thread reader([inbox, &in] {
     while (std::optional<std::string> message = readMessage(in)) {
-      std::lock_guard<std::mutex> lock(mutex);
-      queue.push_back(std::move(*message));
-      arrived.notify_one();
+      std::lock_guard<std::mutex> lock(inbox->mutex);
+      inbox->queue.push_back(std::move(*message));
+      inbox->arrived.notify_one();
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    end_of_input = true;
-    arrived.notify_one();
+    std::lock_guard<std::mutex> lock(inbox->mutex);
+    inbox->end_of_input = true;
+    inbox->arrived.notify_one();
   });
 
   auto send = [&](const std::vector<std::string>& messages) {
@@ -56,9 +65,20 @@ int RunServer(std::istream& in, std::ostream& out, const ServerOptions& options)
     last_message = std::chrono::steady_clock::now();
     send(session.receive(batch));
   }
-  // `exit` came (or the input ended): the reader may still be blocked on a read; it holds no
-  // resources the process needs, so it is detached rather than joined.
-  reader.detach();
+  // `exit` came (or the input ended). Editors close the server's stdin after `exit`, so the reader
+  // normally reaches the end of the input at once and is joined; one still blocked on a read
+  // after a moment is detached (it owns a share of the inbox, and the process is about to end).
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    arrived.wait_for(lock, std::chrono::milliseconds(500), [&] { return end_of_input; });
+  }
+  bool ended;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ended = end_of_input;
+  }
+  if (ended) reader.join();
+  else reader.detach();
   return session.exitCode() < 0 ? 1 : session.exitCode();
 }
 

@@ -219,6 +219,9 @@ class Session::Impl {
       for (const auto& [other, document] : documents_) dirty_.insert(other);  // it may be imported
     } else if (method == "textDocument/didSave") {
       // The overlay already holds the text; a save changes nothing the compiler sees.
+    } else if (method == "workspace/didChangeWatchedFiles") {
+      // A file changed on disk (an import edited elsewhere, a git checkout): analyse again.
+      for (const auto& [uri, document] : documents_) dirty_.insert(uri);
     }
   }
 
