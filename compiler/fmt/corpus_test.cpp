@@ -5,7 +5,9 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <sstream>
 
@@ -110,6 +112,44 @@ TEST_CASE("every .btg file of the repository formats idempotently and keeps its 
   MESSAGE(formatted_count << " files formatted (" << changed << " changed), " << refused
                           << " refused for syntax errors");
   CHECK(formatted_count >= 150);
+}
+
+TEST_CASE("the layout depends on line breaks, not on spaces: random spacing formats the same") {
+  // Every stretch of spaces between two tokens of the examples and the stdlib is replaced by a
+  // random one (nothing where the tokens allow it, else 1-3 spaces or tabs); line breaks and
+  // comments stay. The formatted text must not change. Seeded.
+  std::mt19937 random(7);
+  std::size_t files = 0;
+  for (const fs::path& path : repositoryFiles()) {
+    const std::string p = path.string();
+    if (p.find("/examples/") == std::string::npos && p.find("/stdlib/") == std::string::npos) continue;
+    CAPTURE(p);
+    const std::string text = readFile(path);
+    SourceFile source("f", text);
+    DiagnosticSink ignored;
+    parse::LexedFile lexed = parse::Lex(source, 0, ignored);
+    auto wordy = [&](std::size_t i) {
+      char c = text[lexed.tokens[i].begin];
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '"';
+    };
+    std::string perturbed;
+    std::uint32_t copied = 0;
+    for (std::size_t i = 1; i < lexed.tokens.size(); ++i) {
+      std::uint32_t begin = lexed.tokens[i - 1].end, end = lexed.tokens[i].begin;
+      std::string gap = text.substr(begin, end - begin);
+      if (gap.find_first_not_of(" \t") != std::string::npos) continue;  // a line break or a comment
+      perturbed += text.substr(copied, begin - copied);
+      std::size_t spaces = std::uniform_int_distribution<std::size_t>(0, 3)(random);
+      if (spaces == 0 && (wordy(i - 1) && wordy(i))) spaces = 1;  // `type a` stays two tokens
+      for (std::size_t k = 0; k < spaces; ++k) perturbed += random() % 2 ? ' ' : '\t';
+      copied = end;
+    }
+    perturbed += text.substr(copied);
+    REQUIRE(tokenTexts(perturbed) == tokenTexts(text));
+    CHECK(Format(perturbed) == Format(text));
+    ++files;
+  }
+  CHECK(files >= 25);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // text the editor has.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -117,7 +118,9 @@ json freshDiagnostics(const std::string& uri, const std::string& text) {
 }
 
 TEST_CASE("thousands of random edits: the server answers every request and stays in sync") {
-  const unsigned seed = 20261217;
+  // A fixed seed, so a failure reproduces; BTGC_FUZZ_SEED=N explores others.
+  const char* seed_override = std::getenv("BTGC_FUZZ_SEED");
+  const unsigned seed = seed_override ? static_cast<unsigned>(std::strtoul(seed_override, nullptr, 10)) : 20261217;
   MESSAGE("seed " << seed);
   Fuzzer fuzz(seed);
   btgc::lsp::Session session(options());
