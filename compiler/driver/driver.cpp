@@ -262,11 +262,15 @@ void registerSubcommands(CLI::App& app, CommandRegistry& registry) {
         app, "run", "Plan a task (or load its tree) and tick it against the simulated robot",
         "  btgc run examples/blocks.btg --task easy\n"
         "  btgc run examples/cover.btg --task hard --record hard.jsonl\n"
-        "  btgc run examples/blocks.btg --task easy --tree easy.xml --max-time 60\n",
+        "  btgc run examples/blocks.btg --task easy --tree easy.xml --max-time 60\n"
+        "  btgc run --system build/ground/blocks/system.json --task hard\n",
         RunRun);
     command->add_option("file", options.file, ".btg file with the domain, scene and tasks")
-        ->required()
         ->type_name("FILE");
+    command->add_option("--system", options.system,
+                        "Run a grounded system (btgc ground's DIR/system.json): its .btg, its "
+                        "trees and the policies and hyperparameters grounding chose")
+        ->type_name("JSON");
     command->add_option("--task", options.task, "The task to run")->required()->type_name("T");
     command->add_option("--tasks", options.task_set,
                         "The task set of the task, when several have one of that name")

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <sstream>
 
+#include "compiler/base/atomic_file.h"
 #include "compiler/check/check.h"
+#include "compiler/ground/system_file.h"
 #include "compiler/plan/plan.h"
 #include "runtime/bt/bt.h"
 #include "runtime/bt/trace.h"
@@ -163,25 +163,33 @@ std::optional<TaskRef> findTask(const model::Domain& domain, const RunCommandOpt
   return std::nullopt;
 }
 
-// Writes `text` to `path` atomically: a temporary file next to it, then a rename.
-bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!(out << text) || !out.flush()) {
-      error = "cannot write " + temporary;
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) error = "cannot rename " + temporary + " to " + path + ": " + ec.message();
-  return !ec;
+// `path`'s folder ("" for a bare file name) and `name` resolved against it.
+std::string besides(const std::string& path, const std::string& name) {
+  if (name.empty() || name[0] == '/') return name;
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? name : path.substr(0, slash + 1) + name;
 }
 
 }  // namespace
 
-int RunRun(const RunCommandOptions& options, DriverContext& context) {
+int RunRun(const RunCommandOptions& given, DriverContext& context) {
+  if (given.file.empty() == given.system.empty())
+    return context.usageError("run", given.file.empty()
+                                         ? "give the .btg FILE to run, or --system DIR/system.json"
+                                         : "give FILE or --system, not both");
+  RunCommandOptions options = given;
+  std::optional<ground::SystemFile> system;
+  if (!given.system.empty()) {
+    FileSystem::Status status;
+    std::string reason, error;
+    std::optional<std::string> text = context.fs.read(given.system, status, reason);
+    if (!text) return context.usageError("run", "cannot read " + given.system + ": " + reason);
+    system = ground::readSystem(*text, &error);
+    if (!system) return context.usageError("run", given.system + ": " + error);
+    options.file = besides(given.system, system->source);
+    if (options.tree.empty())
+      if (auto t = system->tree(given.task_set, given.task)) options.tree = besides(given.system, *t);
+  }
   if (!(options.max_time > 0)) return context.usageError("run", "--max-time must be positive");
   if (!(options.tick_period > 0)) return context.usageError("run", "--tick must be positive");
   DiagnosticReporter reporter(context, options.compile);
@@ -294,7 +302,23 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
     for (const std::string& p : r.problems) out << "  " << p << '\n';
   }
 
-  sense::PhysicalBackend backend(*world, sensor);
+  // A grounded system runs each action with the template and hyperparameters grounding chose.
+  sense::PhysicalOptions physical;
+  if (system) {
+    for (const auto& [name, choice] : system->actions) {
+      const std::optional<model::ActionId> action = domain.findAction(name);
+      const std::optional<model::PolicyId> policy = domain.findPolicy(choice.policy);
+      if (!action || !policy) continue;
+      sense::PolicyChoice chosen{*policy, {}};
+      for (const model::HyperParam& h : domain.policies[*policy].hyperparams) {
+        auto value = choice.hyperparameters.find(domain.nameOf(h.name));
+        chosen.hyperparameters.push_back(value != choice.hyperparameters.end() ? value->second
+                                                                               : h.default_value);
+      }
+      physical.policies[*action] = chosen;
+    }
+  }
+  sense::PhysicalBackend backend(*world, sensor, physical);
   Timeline timeline(out, sensor, *world, atoms);
   std::ostringstream trace_text;
   std::unique_ptr<bt::TraceRecorder> recorder;
@@ -307,7 +331,7 @@ int RunRun(const RunCommandOptions& options, DriverContext& context) {
 
   if (recorder) {
     std::string error;
-    if (!writeAtomically(options.record, trace_text.str(), error)) {
+    if (!writeFileAtomically(options.record, trace_text.str(), error)) {
       context.err << "btgc run: error: " << error << '\n';
     }
   }

@@ -16,6 +16,7 @@ struct RunCommandOptions {
   std::string task;           // --task
   std::string task_set;       // --tasks: needed only when several task sets have the task
   std::string tree;           // --tree bt.xml: run this tree instead of planning
+  std::string system;         // --system DIR/system.json: a grounded system (replaces FILE)
   std::uint64_t seed = 0;     // --seed: for setting the scene up when it does not match init
   std::string record;         // --record trace.jsonl
   double max_time = 120;      // --max-time: simulated seconds before the run gives up

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -98,6 +99,28 @@ TEST_CASE("btgc run rejects a bad time limit and an unknown task as usage errors
   CHECK(h.run({"run", kBlocks, "--task", "impossible"}) == 2);
   CHECK(h.err.find("no task 'impossible'; the tasks are Blocks.easy, Blocks.medium, Blocks.hard") !=
         std::string::npos);
+}
+
+TEST_CASE("btgc run --system executes a grounded system: its .btg, trees and chosen policies") {
+  RunHarness h;
+  const std::string dir = "run_command_test_system";
+  const std::string holes = std::string(BTGC_SOURCE_ROOT) + "/examples/blocks_holes.btg";
+  // Grounded in the symbolic tabletop to keep the test fast (runtime/trial grounds Blocks in
+  // Simbody); the run itself is in the simulation.
+  REQUIRE(h.run({"ground", holes, "-o", dir, "--quiet", "--world", "symbolic", "--fresh"}) == 0);
+  CHECK(h.run({"run", "--system", dir + "/system.json", "--task", "medium"}) == 0);
+  CAPTURE(h.out);
+  CAPTURE(h.err);
+  CHECK(h.out.find("tree read from " + dir + "/trees/") != std::string::npos);
+  CHECK(h.out.find("\nSUCCESS after ") != std::string::npos);
+
+  // What is wrong with the system file is said, as a usage error.
+  h.fs.set(dir + "/broken.json", "{\"format\": \"something else\"}");
+  CHECK(h.run({"run", "--system", dir + "/broken.json", "--task", "medium"}) == 2);
+  CHECK(h.err.find("not a grounded system") != std::string::npos);
+  CHECK(h.run({"run", holes, "--system", dir + "/system.json", "--task", "medium"}) == 2);
+  CHECK(h.err.find("give FILE or --system, not both") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

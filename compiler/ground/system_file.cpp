@@ -131,7 +131,21 @@ std::optional<SystemFile> readSystem(const std::string& text, std::string* error
       if (value.is_number()) c.hyperparameters[name] = value.get<double>();
     out.actions[a.value("name", "")] = std::move(c);
   }
+  for (const json& t : j.value("tasks", json::array()))
+    if (t.is_object() && t.contains("tree") && t["tree"].is_string())
+      out.trees.push_back({t.value("task_set", ""), t.value("task", ""), t["tree"].get<std::string>()});
   return out;
+}
+
+std::optional<std::string> SystemFile::tree(const std::string& task_set,
+                                            const std::string& task) const {
+  std::optional<std::string> found;
+  for (const TaskTree& t : trees) {
+    if (t.task != task || (!task_set.empty() && t.task_set != task_set)) continue;
+    if (found) return std::nullopt;
+    found = t.tree;
+  }
+  return found;
 }
 
 namespace {

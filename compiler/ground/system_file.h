@@ -45,7 +45,14 @@ struct SystemFile {
     std::map<std::string, double> hyperparameters;
   };
   std::map<std::string, Choice> actions;  // by action name; verified actions only
+  struct TaskTree {
+    std::string task_set, task, tree;  // tree: as written (relative to the file's directory)
+  };
+  std::vector<TaskTree> trees;  // planned tasks only
   bool complete = false;
+  // The tree of `task` (in `task_set`, or in the one set that has such a task); nullopt when
+  // grounding planned no tree for it or the name is ambiguous.
+  std::optional<std::string> tree(const std::string& task_set, const std::string& task) const;
 };
 std::optional<SystemFile> readSystem(const std::string& text, std::string* error);
 
