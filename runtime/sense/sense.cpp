@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "runtime/sense/household_senses.h"
+
 namespace btgc::sense {
 
 void SenseRegistry::add(SenseDefinition sense) {
@@ -25,6 +27,7 @@ const SenseRegistry& standardSenses() {
   static const SenseRegistry registry = [] {
     SenseRegistry r;
     addStandardSenses(r);
+    addHouseholdSenses(r);
     return r;
   }();
   return registry;

@@ -58,7 +58,7 @@ void addStandardSenses(SenseRegistry& registry) {
   registry.add({"grasped",
                 {A::Robot, A::Object},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
-                  return w.holder(a[1]) == a[0];
+                  return w.heldObject(a[0]) == a[1];
                 },
                 realizeGrasped,
                 0,

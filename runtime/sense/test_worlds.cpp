@@ -10,23 +10,37 @@
 
 namespace btgc::sense::testing {
 
-Example::Example(const std::string& file) {
-  RealFileSystem fs;
+namespace {
+
+void load(Example& e, const std::string& path, const FileSystem& fs) {
   DiagnosticSink diags;
   CheckOptions options;
   options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
-  CheckResult result =
-      Check(std::string(BTGC_SOURCE_ROOT) + "/examples/" + file, fs, sources, options, diags);
+  CheckResult result = Check(path, fs, e.sources, options, diags);
   for (const Diagnostic& d : diags.diagnostics()) {
     if (d.severity == Severity::Error) FAIL_CHECK(d.message);
   }
   REQUIRE(result.domain);
-  domain = result.domain;
-  REQUIRE(!domain->task_sets.empty());
-  set = &domain->task_sets[0];
-  scene = &domain->scenes.at(set->scene);
-  robots = sim::loadSceneRobots(*scene, fs, sources, diags);
+  e.domain = result.domain;
+  REQUIRE(!e.domain->task_sets.empty());
+  e.set = &e.domain->task_sets[0];
+  e.scene = &e.domain->scenes.at(e.set->scene);
+  e.robots = sim::loadSceneRobots(*e.scene, fs, e.sources, diags);
   REQUIRE(!diags.hasErrors());
+}
+
+}  // namespace
+
+Example::Example(const std::string& file) {
+  RealFileSystem fs;
+  load(*this, std::string(BTGC_SOURCE_ROOT) + "/examples/" + file, fs);
+}
+
+Example::Example(const std::string& name, const std::string& source) {
+  RealFileSystem real;
+  OverlayFileSystem fs(&real);
+  fs.set("/virtual/" + name, source);
+  load(*this, "/virtual/" + name, fs);
 }
 
 std::unique_ptr<sim::World> Example::world() const {

@@ -20,6 +20,8 @@ struct Example {
 
   // examples/<file> checked with the stdlib; its first task set. Fails the test on errors.
   explicit Example(const std::string& file);
+  // A source given in the test (imports resolve against the stdlib), checked the same way.
+  Example(const std::string& name, const std::string& source);
   std::unique_ptr<sim::World> world() const;  // fresh from the scene
   model::ObjectIndex object(const std::string& name) const;
   sim::BodyIndex body(const std::string& name) const;

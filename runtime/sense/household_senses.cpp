@@ -1,0 +1,159 @@
+#include "runtime/sense/household_senses.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/sense/geometry.h"
+
+namespace btgc::sense {
+
+std::optional<double> openFraction(const sim::World& world, BodyIndex fixture) {
+  if (world.role(fixture) != model::BodyRole::Fixture) return std::nullopt;
+  const auto joint = world.articulation(fixture);
+  if (!joint || !(joint->upper > joint->lower)) return std::nullopt;
+  return (joint->position - joint->lower) / (joint->upper - joint->lower);
+}
+
+bool insideOf(const sim::World& world, BodyIndex x, BodyIndex c) {
+  if (x == c || world.role(x) != model::BodyRole::Object || world.holder(x)) return false;
+  if (world.role(c) != model::BodyRole::Fixture) return false;
+  const auto interior = world.interior(c);
+  if (!interior) return false;
+  const Eigen::Vector3d local = interior->pose.inverse() * world.pose(x).translation();
+  return (local.cwiseAbs() - interior->half_extents).maxCoeff() <= 0;
+}
+
+namespace {
+
+bool realizeArticulation(RealizeContext& ctx, BodyIndex c, double fraction, const char* what) {
+  sim::World& w = ctx.world();
+  const auto joint = w.articulation(c);
+  if (!joint) return ctx.fail(w.name(c) + " has no door or drawer to " + what);
+  w.setArticulation(c, joint->lower + fraction * (joint->upper - joint->lower));
+  return true;
+}
+
+bool realizeDoorOpen(RealizeContext& ctx, const SenseArgs& a, bool value) {
+  const auto fraction = openFraction(ctx.world(), a[0]);
+  if (!fraction) return ctx.fail(ctx.world().name(a[0]) + " has no door or drawer to open");
+  if ((*fraction >= kOpenFraction) == value) return true;
+  return realizeArticulation(ctx, a[0], value ? kRealizedOpen : 0.0, value ? "open" : "close");
+}
+
+bool realizeDoorClosed(RealizeContext& ctx, const SenseArgs& a, bool value) {
+  const auto fraction = openFraction(ctx.world(), a[0]);
+  if (!fraction) return ctx.fail(ctx.world().name(a[0]) + " has no door or drawer to close");
+  if ((*fraction <= kClosedFraction) == value) return true;
+  // Not closed: left ajar, which is not open either (door_open may still open it fully).
+  return realizeArticulation(ctx, a[0], value ? 0.0 : kRealizedAjar, value ? "close" : "open");
+}
+
+bool realizeSwitch(RealizeContext& ctx, BodyIndex d, bool on) {
+  sim::World& w = ctx.world();
+  if (!w.hasSwitch(d)) return ctx.fail(w.name(d) + " has no switch (a `button` keypoint or link)");
+  w.setSwitchedOn(d, on);
+  return true;
+}
+
+// A free spot on the floor of c's interior for x (upright, turned like the interior), clear of
+// the other objects inside by 1 cm.
+std::optional<Eigen::Isometry3d> interiorSpot(RealizeContext& ctx, BodyIndex x, BodyIndex c) {
+  sim::World& w = ctx.world();
+  const auto interior = w.interior(c);
+  if (!interior) return std::nullopt;
+  const Eigen::Vector3d half = halfExtents(w.shape(x));
+  const Eigen::Vector3d room = interior->half_extents - half - Eigen::Vector3d::Constant(0.01);
+  if (room.x() < 0 || room.y() < 0 || 2 * half.z() > 2 * interior->half_extents.z()) return std::nullopt;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    // The middle first, then random spots.
+    const Eigen::Vector3d local(attempt ? room.x() * unit(ctx.rng()) : 0,
+                                attempt ? room.y() * unit(ctx.rng()) : 0,
+                                -interior->half_extents.z() + half.z() + 0.001);
+    Eigen::Isometry3d pose = interior->pose;
+    pose.translation() = interior->pose * local;
+    bool free = true;
+    for (BodyIndex y : w.bodies(model::BodyRole::Object)) {
+      if (y == x || w.holder(y)) continue;
+      const Eigen::Vector3d gap = (w.pose(y).translation() - pose.translation()).cwiseAbs() -
+                                  worldHalfExtents(w, y) - half;
+      if (gap.maxCoeff() < 0.01) free = false;
+    }
+    if (free) return pose;
+  }
+  return std::nullopt;
+}
+
+bool realizeInside(RealizeContext& ctx, const SenseArgs& a, bool value) {
+  sim::World& w = ctx.world();
+  const BodyIndex x = a[0], c = a[1];
+  if (insideOf(w, x, c) == value) {
+    if (value) ctx.pin(x);
+    return true;
+  }
+  if (w.role(x) != model::BodyRole::Object) return ctx.fail(w.name(x) + " is a fixture");
+  if (ctx.pinned(x))
+    return ctx.fail(w.name(x) + " would have to move " + (value ? "into " : "out of ") +
+                    w.name(c) + ", but another literal fixed where it is");
+  if (!value) return ctx.moveAway(x, {c});
+  if (!w.interior(c)) return ctx.fail(w.name(c) + " has no inside (a URDF `inside` link)");
+  const auto spot = interiorSpot(ctx, x, c);
+  if (!spot) return ctx.fail("no room for " + w.name(x) + " inside " + w.name(c));
+  w.setObjectPose(x, *spot);
+  ctx.pin(x);
+  return true;
+}
+
+}  // namespace
+
+void addHouseholdSenses(SenseRegistry& registry) {
+  using A = SenseArg;
+  registry.add({"inside",
+                {A::Object, A::Body},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  return insideOf(w, a[0], a[1]);
+                },
+                realizeInside,
+                1,
+                "x is not held and its centre lies in c's interior box"});
+  registry.add({"door_open",
+                {A::Body},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  const auto f = openFraction(w, a[0]);
+                  return f && *f >= kOpenFraction;
+                },
+                realizeDoorOpen,
+                0,
+                "c's door or drawer is open by at least half of its range"});
+  registry.add({"door_closed",
+                {A::Body},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  const auto f = openFraction(w, a[0]);
+                  return f && *f <= kClosedFraction;
+                },
+                realizeDoorClosed,
+                0,
+                "c's door or drawer is within 5 % of its range of shut"});
+  registry.add({"switched_on",
+                {A::Body},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  return w.switchedOn(a[0]);
+                },
+                [](RealizeContext& ctx, const SenseArgs& a, bool value) {
+                  return realizeSwitch(ctx, a[0], value);
+                },
+                0,
+                "d's switch is on (a press toggles it)"});
+  registry.add({"switched_off",
+                {A::Body},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  return w.hasSwitch(a[0]) && !w.switchedOn(a[0]);
+                },
+                [](RealizeContext& ctx, const SenseArgs& a, bool value) {
+                  return realizeSwitch(ctx, a[0], !value);
+                },
+                0,
+                "d has a switch and it is off"});
+}
+
+}  // namespace btgc::sense

@@ -1,0 +1,27 @@
+// The senses of std/household.btg: doors and drawers open or closed, switches on or off, an
+// object inside a container, liquid levels. Each is read from the physical state of the World
+// (a joint's position, a switch's state, a pose within an interior box, a vessel's volume);
+// docs/worlds.md states the thresholds. Private to runtime/sense.
+#pragma once
+
+#include "runtime/sense/realize.h"
+#include "runtime/sense/sense.h"
+
+namespace btgc::sense {
+
+// Thresholds on the articulation's fraction of its range (0 = closed, 1 = fully open).
+inline constexpr double kOpenFraction = 0.5;     // open at or beyond half of its range
+inline constexpr double kClosedFraction = 0.05;  // closed within 5 % of its range
+// Where realizers put a door or drawer: open, closed, and neither (ajar).
+inline constexpr double kRealizedOpen = 0.8, kRealizedAjar = 0.25;
+
+// The fraction of its range the fixture's articulation is open; nullopt without one.
+std::optional<double> openFraction(const sim::World& world, BodyIndex fixture);
+// x's centre lies in c's interior box and x is not held.
+bool insideOf(const sim::World& world, BodyIndex x, BodyIndex c);
+
+// inside, door_open, door_closed, switched_on, switched_off (and the liquid senses once the
+// world has vessels).
+void addHouseholdSenses(SenseRegistry& registry);
+
+}  // namespace btgc::sense
