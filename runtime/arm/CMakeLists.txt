@@ -14,7 +14,7 @@ set(arm_test_libs btgc_arm_kinematics)
 if(TARGET btgc_sim)
   add_library(btgc_arm STATIC
     arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp fixture_primitives.cpp
-    policy_runner.cpp)
+    dual_arm_primitives.cpp policy_runner.cpp)
   target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
   list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
                         arm_run_context_test.cpp)
@@ -28,7 +28,8 @@ if(TARGET btgc_sim)
   endif()
   # The end-to-end policy tests read the std templates and scenes through the checker.
   if(TARGET btgc_check)
-    list(APPEND arm_tests policy_runner_test.cpp fixture_primitives_test.cpp)
+    list(APPEND arm_tests policy_runner_test.cpp fixture_primitives_test.cpp
+                          dual_arm_primitives_test.cpp)
     list(APPEND arm_test_libs btgc_check)
   endif()
 endif()

@@ -78,7 +78,7 @@ class HandMotion : public PrimitiveStep {
       return StepStatus::Running;
     }
     command(world, trajectory_.duration());
-    const bool arrived = outcome_.position_error <= options_->position_tolerance &&
+    const bool arrived = outcome_.position_error <= positionTolerance() &&
                          outcome_.orientation_error <= options_->orientation_tolerance &&
                          world.qdot(robot_).cwiseAbs().maxCoeff() <= options_->arrival_speed;
     if (arrived) return finish(StepStatus::Success);
@@ -97,6 +97,9 @@ class HandMotion : public PrimitiveStep {
  protected:
   // The motion from q0, with its target in the arm's base frame.
   virtual MotionPlan planMotion(const sim::World& world, const JointVector& q0) = 0;
+  // How close the TCP must come to the target to have arrived (ArmOptions, unless a motion
+  // under a shared load allows more).
+  virtual double positionTolerance() const { return options_->position_tolerance; }
   const Arm& arm() const { return *arm_; }
   const ArmOptions& options() const { return *options_; }
   sim::BodyIndex robot() const { return robot_; }

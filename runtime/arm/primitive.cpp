@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "runtime/arm/dual_arm_primitives.h"
 #include "runtime/arm/fixture_primitives.h"
 #include "runtime/arm/keypoints.h"
 #include "runtime/arm/motion_primitives.h"
@@ -169,6 +170,22 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                                   std::string* e) -> std::optional<Value> {
                  if (!expect("out_of", a, {K::Body, K::Point, K::Number}, e)) return std::nullopt;
                  return Value::ofPoint(outOf(c, a[0].body, a[1].point, a[2].number));
+               }));
+
+  // Two arms (stdlib/std/dual_arm.btg).
+  registry.add("hand_over", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("hand_over", a, {K::Body, K::Body, K::Body}, e)) return nullptr;
+                 return makeHandOver(a[0].body, a[1].body, a[2].body);
+               }));
+  registry.add("lift_together", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("lift_together", a, {K::Body, K::Body, K::Body, K::Number}, e))
+                   return nullptr;
+                 return makeLiftTogether(a[0].body, a[1].body, a[2].body, a[3].number);
+               }));
+  registry.add("place_together", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("place_together", a, {K::Body, K::Body, K::Body, K::Body}, e))
+                   return nullptr;
+                 return makePlaceTogether(a[0].body, a[1].body, a[2].body, a[3].body);
                }));
 }
 

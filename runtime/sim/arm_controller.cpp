@@ -46,8 +46,13 @@ void ArmControlForce::calcForce(const SimTK::State& state,
       const ObjectInstance& object = world_.object(*robot.control.held);
       const SimTK::MobilizedBody& body = matter.getMobilizedBody(object.mobod);
       const SimTK::MobilizedBody& tcp = matter.getMobilizedBody(robot.tcp_mobod);
-      SimTK::Vec3 weight(0, 0, -body.getBodyMass(state) * world_.options.gravity);
-      SimTK::Vec3 arm = body.findMassCenterLocationInGround(state) - tcp.getBodyOriginLocation(state);
+      // Two hands holding one object (a crate by its ends) share its weight as forces at their
+      // grips, like the two supports of a beam: each compensates its share at its own TCP.
+      const int holders = std::max(world_.holderCount(*robot.control.held), 1);
+      SimTK::Vec3 weight(0, 0, -body.getBodyMass(state) * world_.options.gravity / holders);
+      SimTK::Vec3 arm = holders > 1 ? SimTK::Vec3(0)
+                                    : body.findMassCenterLocationInGround(state) -
+                                          tcp.getBodyOriginLocation(state);
       applied[robot.tcp_mobod] += SimTK::SpatialVec(arm % weight, weight);
     }
     if (robot.control.setpoint.qddot.size() == static_cast<long>(robot.arm_mobods.size()))

@@ -89,19 +89,40 @@ bool World::Impl::weldInState(SimTK::State& state, std::size_t r, BodyIndex inde
 void World::Impl::unweldInState(SimTK::State& state, std::size_t r) {
   RobotControl& control = robots[r].control;
   if (!control.held) return;
-  matter.getConstraint(welds[control.held_weld].constraint).disable(state);
+  if (control.elastic_grip) control.elastic_grip.reset();
+  else matter.getConstraint(welds[control.held_weld].constraint).disable(state);
   control.held.reset();
+}
+
+int World::Impl::holderCount(BodyIndex object) const {
+  int count = 0;
+  for (const RobotInstance& robot : robots) count += robot.control.held == object;
+  return count;
+}
+
+void World::Impl::gripElastically(std::size_t r, BodyIndex index, double width) {
+  RobotControl& control = robots[r].control;
+  const SimTK::State& s = state();
+  const SimTK::Transform& X_GT = matter.getMobilizedBody(robots[r].tcp_mobod).getBodyTransform(s);
+  const SimTK::Transform& X_GO = matter.getMobilizedBody(object(index).mobod).getBodyTransform(s);
+  control.held = index;
+  control.elastic_grip = ~X_GT * X_GO;
+  control.held_width = width;
 }
 
 void World::Impl::followHand(SimTK::State& state, std::size_t r) const {
   const RobotControl& control = robots[r].control;
   if (!control.held) return;
   system.realize(state, SimTK::Stage::Position);
-  const GraspWeld& weld = welds[control.held_weld];
   const ObjectInstance& o = object(*control.held);
   SimTK::Transform X_GT = matter.getMobilizedBody(robots[r].tcp_mobod).getBodyTransform(state);
   const SimTK::MobilizedBody& body = matter.getMobilizedBody(o.mobod);
-  body.setQToFitTransform(state, X_GT * graspFrameOnHand(weld.yaw) * ~graspFrameOnObject(o));
+  if (control.elastic_grip) {
+    body.setQToFitTransform(state, X_GT * *control.elastic_grip);
+  } else {
+    const GraspWeld& weld = welds[control.held_weld];
+    body.setQToFitTransform(state, X_GT * graspFrameOnHand(weld.yaw) * ~graspFrameOnObject(o));
+  }
   body.setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
 }
 
@@ -137,21 +158,34 @@ void World::Impl::updateGrasps() {
     if (width >= before) continue;  // not closing
     const SimTK::Transform& X_GT = matter.getMobilizedBody(robot.tcp_mobod).getBodyTransform(s);
     for (const auto& [index, o] : objects) {
-      bool taken = false;
-      for (const RobotInstance& other : robots) taken = taken || other.control.held == index;
-      if (taken) continue;
-      SimTK::Vec3 c = ~X_GT * matter.getMobilizedBody(o.mobod).getBodyOriginLocation(s);
-      if (std::abs(c[0]) > kGapHalfDepth || c[2] < kGapZMin || c[2] > kGapZMax ||
-          std::abs(c[1]) > before / 2)
-        continue;
+      const bool taken = holderCount(index) > 0;
+      const SimTK::Transform& X_GO = matter.getMobilizedBody(o.mobod).getBodyTransform(s);
+      SimTK::Vec3 c = ~X_GT * X_GO.p();
+      const bool centred = std::abs(c[0]) <= kGapHalfDepth && c[2] >= kGapZMin &&
+                           c[2] <= kGapZMax && std::abs(c[1]) <= before / 2;
+      // Away from its centre the hand may still close on a box: the TCP inside it (the end of a
+      // long crate, the free end of a bar that another hand holds).
+      const SimTK::Vec3 tcp_in_object = ~X_GO * X_GT.p();
+      const model::Vec3& size = bodies[index].shape.size;
+      const bool within = bodies[index].shape.kind == model::Shape::Kind::Box &&
+                          std::abs(tcp_in_object[0]) <= size[0] / 2 &&
+                          std::abs(tcp_in_object[1]) <= size[1] / 2 &&
+                          std::abs(tcp_in_object[2]) <= size[2] / 2 + kTouchTolerance;
+      if (!centred && !within) continue;
       double object_width = widthBetweenFingers(s, r, index);
       if (object_width > before + kTouchTolerance || width > object_width + kTouchTolerance)
         continue;
-      SimTK::State copy = s;
-      if (weldInState(copy, r, index, std::nullopt)) {
-        reinitialize(copy);
-        break;
+      if (centred && !taken) {
+        SimTK::State copy = s;
+        if (weldInState(copy, r, index, std::nullopt)) {
+          reinitialize(copy);
+          break;
+        }
+        continue;  // refused: it would twist too far
       }
+      // Held already, or gripped off-centre: held where it is in the hand, elastically.
+      gripElastically(r, index, object_width);
+      break;
     }
     if (!control.held) gripHandle(r, before, width);
   }

@@ -268,7 +268,8 @@ void World::setObjectPose(BodyIndex object, const Eigen::Isometry3d& pose) {
   Impl& w = *impl_;
   const ObjectInstance& o = w.object(object);
   SimTK::State s = w.state();
-  if (auto holder_body = holder(object)) w.unweldInState(s, w.robotIndex(*holder_body));
+  for (std::size_t r = 0; r < w.robots.size(); ++r)
+    if (w.robots[r].control.held == object) w.unweldInState(s, r);
   const SimTK::MobilizedBody& body = w.matter.getMobilizedBody(o.mobod);
   body.setQToFitTransform(s, toSimTK(pose));
   body.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
@@ -306,7 +307,8 @@ void World::placeInHand(BodyIndex robot, BodyIndex object, double yaw) {
   if (!w.robots[r].tcp_mobod.isValid())
     throw std::invalid_argument("robot '" + w.names[robot] + "' has no TCP link");
   SimTK::State s = w.state();
-  if (auto other = holder(object)) w.unweldInState(s, w.robotIndex(*other));
+  for (std::size_t other = 0; other < w.robots.size(); ++other)
+    if (w.robots[other].control.held == object) w.unweldInState(s, other);
   w.unweldInState(s, r);
   w.weldInState(s, r, object, yaw);
   RobotInstance& instance = w.robots[r];

@@ -21,7 +21,9 @@
 // payload compensation, torques clamped at the URDF effort limits) runs inside the physics; the
 // arm layer updates the setpoint once per control tick. Grasping is assisted: when the gripper
 // closes on an object whose centre lies between the fingers (and that fits the opening), the
-// object is welded to the hand; commanding the gripper open again releases it.
+// object is welded to the hand; commanding the gripper open again releases it. A hand that
+// closes on an object another hand holds, or on a box away from its centre, grips it elastically
+// where it is in the hand (runtime/sim/grip_force.h).
 #pragma once
 
 #include <cstdint>
@@ -149,7 +151,8 @@ class World {
   // The point of the object that is welded to the TCP when grasped, in the object's frame: the
   // scene's `grasp` keypoint if declared, else the centre.
   Eigen::Vector3d graspPoint(BodyIndex object) const;
-  std::optional<BodyIndex> holder(BodyIndex object) const;  // the robot holding it
+  // The robot holding it (the first, when two hands hold it: heldObject(robot) tells each).
+  std::optional<BodyIndex> holder(BodyIndex object) const;
   // Contacts of an object with everything else (points within `tolerance` of touching count).
   std::vector<Contact> contacts(BodyIndex object, double tolerance = 0.5e-3) const;
 

@@ -9,6 +9,7 @@
 
 #include "runtime/sim/arm_controller.h"
 #include "runtime/sim/contact_force.h"
+#include "runtime/sim/grip_force.h"
 #include "runtime/sim/world_impl.h"
 
 namespace btgc::sim {
@@ -305,6 +306,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
   SimTK::Force::Custom(w.forces, contact_force);
   w.contact = contact_force;
   SimTK::Force::Custom(w.forces, new ArmControlForce(w));
+  SimTK::Force::Custom(w.forces, new GripForce(w));
 
   for (std::size_t r = 0; r < w.robots.size(); ++r) {
     if (!w.robots[r].tcp_mobod.isValid()) continue;

@@ -52,6 +52,9 @@ struct RobotControl {
   std::size_t held_weld = 0;     // into World::Impl::welds, when held
   double held_width = 0;         // the held object's width between the fingers
   std::optional<std::size_t> held_handle;  // into World::Impl::handle_grips, when gripping one
+  // Set when `held` is held by an elastic grip (a second hand on a held object, or a hand away
+  // from the object's grasp point): the object's frame in the TCP frame, kept by GripForce.
+  std::optional<SimTK::Transform> elastic_grip;
 };
 
 struct RobotInstance {
@@ -157,6 +160,11 @@ struct World::Impl {
   double widthBetweenFingers(const SimTK::State& state, std::size_t robot, BodyIndex object) const;
   // Places a held object exactly on its weld frame (after the arm was teleported).
   void followHand(SimTK::State& state, std::size_t robot) const;
+
+  // How many hands hold the object (its weight is shared among them by the controller).
+  int holderCount(BodyIndex object) const;
+  // Grips a held or off-centre object elastically at its current pose in the hand.
+  void gripElastically(std::size_t robot, BodyIndex object, double width);
 
   // fixtures.cpp
   // A fixture link's frame in ground (URDF fixtures); nullopt when it has no such link.

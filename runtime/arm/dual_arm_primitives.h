@@ -1,0 +1,25 @@
+// The two-arm steps of stdlib/std/dual_arm.btg: hand_over, lift_together, place_together. Each is
+// a fixed sequence of stages; a stage runs one step per arm at the same time (both lifts start
+// together and, being straight lines of the same length, take the same time). The grips these
+// rely on are the World's: a hand closing on an object another hand holds, or on a crate away
+// from its middle, grips it where it is (elastic grip).
+#pragma once
+
+#include <memory>
+
+#include "runtime/arm/primitive.h"
+
+namespace btgc::arm {
+
+// `from` (holding x) presents x in the middle between the two arms with x's free end towards
+// `to`; `to` grips that end from above; `from` lets go and backs off.
+std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex to,
+                                            sim::BodyIndex x);
+// Both arms grip x near its two ends (along its longest horizontal axis), then lift together.
+std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex b,
+                                                sim::BodyIndex x, double height);
+// Both arms (holding x) carry it over s, lower it onto s's top and let go.
+std::unique_ptr<PrimitiveStep> makePlaceTogether(sim::BodyIndex a, sim::BodyIndex b,
+                                                 sim::BodyIndex x, sim::BodyIndex s);
+
+}  // namespace btgc::arm
