@@ -2,7 +2,8 @@
 # Each does its own set-up: missing Debian packages are installed, then the project is built.
 BUILD ?= build
 JOBS  ?= 2
-EXAMPLE ?= examples/blocks.btg
+EXAMPLE ?= examples/blocks_holes.btg
+TASK ?= hard
 BTGC := $(BUILD)/btgc
 
 .PHONY: setup configure build run test clean
@@ -16,11 +17,12 @@ configure: setup
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The grounding command (`btgc ground`) is being built (issue 6); until it lands, the main job
-# checks the example, plans a behavior tree for every task and executes each symbolically.
+# The main job: ground the example (its action models are holes) in the Simbody world, then
+# execute one task of the grounded system in simulation.
+GROUND_DIR = $(BUILD)/ground/$(basename $(notdir $(EXAMPLE)))
 run: build
-	$(BTGC) check $(EXAMPLE)
-	$(BTGC) plan $(EXAMPLE) --all --simulate --format text
+	$(BTGC) ground $(EXAMPLE) -o $(GROUND_DIR)
+	$(BTGC) run --system $(GROUND_DIR)/system.json --task $(TASK)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
