@@ -115,11 +115,12 @@ std::uint32_t FeatureContext::offset(const json& position) const {
 
 // ---------- diagnostics
 
-json diagnosticsOf(const FeatureContext& context) {
+json diagnosticsOf(const FeatureContext& context, FileId file) {
   const Analysis& a = context.analysis;
+  if (file == kNoFile) file = a.root;
   json out = json::array();
   for (const Diagnostic& d : a.diagnostics) {
-    if (!d.span.valid() || d.span.file != a.root) continue;
+    if (!d.span.valid() || d.span.file != file) continue;
     const DiagnosticKindInfo& kind = info(d.kind);
     json item = {{"range", context.range(d.span)},
                  {"severity", d.severity == Severity::Error ? 1 : d.severity == Severity::Warning ? 2 : 3},

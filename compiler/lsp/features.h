@@ -47,8 +47,9 @@ struct FeatureContext {
   mutable std::shared_ptr<LineMap> document_lines_;
 };
 
-// The diagnostics of the document's own file, as publishDiagnostics wants them.
-json diagnosticsOf(const FeatureContext& context);
+// The diagnostics located in `file` (by default the document's own), as publishDiagnostics
+// wants them.
+json diagnosticsOf(const FeatureContext& context, FileId file = kNoFile);
 
 json hover(const FeatureContext& context, const json& params);
 json definition(const FeatureContext& context, const json& params);

@@ -62,6 +62,7 @@ class Session::Impl {
                                    {"diagnostics", diagnosticsOf(context(uri))}}));
     }
     unpublished_.clear();
+    publishImportedFiles();
     return std::move(out_);
   }
 
@@ -241,6 +242,10 @@ class Session::Impl {
 
   FeatureContext context(const std::string& uri) {
     if (dirty_.count(uri) || !analyses_.count(uri)) analyse(uri);
+    return contextWithout(uri);
+  }
+  // The context of the last analysis, whether or not the document changed since.
+  FeatureContext contextWithout(const std::string& uri) {
     return FeatureContext{*analyses_.at(uri), documents_.at(uri), [this](const std::string& path) {
                             for (const auto& [u, d] : documents_)
                               if (d.path == path) return u;
@@ -248,7 +253,35 @@ class Session::Impl {
                           }};
   }
 
+  // Diagnostics located in imported files that are not open (a broken import, a library with an
+  // error) are published under those files' URIs, from the first analysis that loaded them; open
+  // files publish their own. Cleared when no analysis has them any more.
+  void publishImportedFiles() {
+    std::map<std::string, json> now;
+    std::set<std::string> open_paths;
+    for (const auto& [uri, document] : documents_) open_paths.insert(document.path);
+    for (const auto& [uri, analysis] : analyses_) {
+      if (!documents_.count(uri)) continue;
+      const FeatureContext cx = contextWithout(uri);
+      for (FileId file = 0; file < analysis->sources.size(); ++file) {
+        const std::string& path = analysis->sources.file(file).path();
+        if (file == analysis->root || open_paths.count(path)) continue;
+        json diagnostics = diagnosticsOf(cx, file);
+        const std::string file_uri = uriFromPath(path);
+        if (!diagnostics.empty() && !now.count(file_uri)) now[file_uri] = std::move(diagnostics);
+      }
+    }
+    for (const auto& [uri, diagnostics] : now)
+      if (!imported_published_.count(uri) || imported_published_[uri] != diagnostics)
+        out_.push_back(notification("textDocument/publishDiagnostics", {{"uri", uri}, {"diagnostics", diagnostics}}));
+    for (const auto& [uri, diagnostics] : imported_published_)
+      if (!now.count(uri) && !open_paths.count(pathFromUri(uri)))
+        out_.push_back(notification("textDocument/publishDiagnostics", {{"uri", uri}, {"diagnostics", json::array()}}));
+    imported_published_ = std::move(now);
+  }
+
   ServerOptions options_;
+  std::map<std::string, json> imported_published_;  // uri -> what was last published for it
   RealFileSystem disk_;
   OverlayFileSystem overlay_;
   std::map<std::string, Document> documents_;
