@@ -35,6 +35,23 @@ const Occurrence* occurrenceAt(const FeatureContext& context, const json& params
   return a.index.at(a.root, context.offset(params.at("position")));
 }
 
+// The file an `import "..."` under the cursor loaded, if the cursor is on one.
+std::optional<FileId> importAt(const FeatureContext& context, const json& params) {
+  const Analysis& a = context.analysis;
+  if (!a.rootFile()) return std::nullopt;
+  const std::uint32_t offset = context.offset(params.at("position"));
+  for (const ast::ImportDecl& import : a.rootFile()->imports) {
+    if (offset < import.span.begin || offset > import.span.end) continue;
+    for (FileId file = 0; file < a.sources.size(); ++file) {
+      const std::string& path = a.sources.file(file).path();
+      if (file != a.root && path.size() >= import.path.size() + 1 &&
+          path.compare(path.size() - import.path.size() - 1, std::string::npos, "/" + import.path) == 0)
+        return file;
+    }
+  }
+  return std::nullopt;
+}
+
 // The first line of a declaration, or all of it when it is short (an action with its clauses).
 std::string signatureOf(const Analysis& a, const Symbol& s) {
   std::string text = a.textOf(s.decl_span);
@@ -142,7 +159,12 @@ json diagnosticsOf(const FeatureContext& context, FileId file) {
 
 json hover(const FeatureContext& context, const json& params) {
   const Occurrence* o = occurrenceAt(context, params);
-  if (!o) return nullptr;
+  if (!o) {
+    std::optional<FileId> imported = importAt(context, params);
+    if (!imported) return nullptr;
+    return {{"contents", {{"kind", "markdown"},
+                          {"value", "imports `" + context.analysis.sources.file(*imported).path() + "`"}}}};
+  }
   const Symbol& s = context.analysis.index.symbols()[o->symbol];
   std::string value = "```btg\n" + signatureOf(context.analysis, s) + "\n```";
   if (!s.doc.empty()) value += "\n\n" + s.doc;
@@ -151,7 +173,11 @@ json hover(const FeatureContext& context, const json& params) {
 
 json definition(const FeatureContext& context, const json& params) {
   const Occurrence* o = occurrenceAt(context, params);
-  if (!o) return nullptr;
+  if (!o) {
+    std::optional<FileId> imported = importAt(context, params);
+    if (!imported) return nullptr;
+    return context.location(Span{*imported, 0, 0});
+  }
   return context.location(context.analysis.index.symbols()[o->symbol].name_span);
 }
 
