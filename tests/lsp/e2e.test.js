@@ -162,24 +162,31 @@ async function main() {
   await connection.sendNotification(lsp.DidOpenTextDocumentNotification.type,
     { textDocument: { uri: bigUri, languageId: 'btg', version: bigVersion, text: big } });
   await diagnosticsOf(bigUri, bigVersion, 30000);
-  const latencies = [];
-  const line = positionOf(big, 'action A0(').line + 1;
-  for (let i = 0; i < 7; ++i) {
+  // Alternately into an error (P0 -> Q0: E032, so lint does not run) and back (the whole front
+  // end: parse, check and lint).
+  const pre = positionOf(big, '  pre: HandEmpty(r), P0(x, s)');
+  const name = { start: { line: pre.line, character: 21 }, end: { line: pre.line, character: 22 } };
+  const latencies = { error: [], clean: [] };
+  for (let i = 0; i < 10; ++i) {
+    const breaking = i % 2 === 0;
     const sent = process.hrtime.bigint();
     await connection.sendNotification(lsp.DidChangeTextDocumentNotification.type, {
       textDocument: { uri: bigUri, version: ++bigVersion },
-      contentChanges: [{ range: { start: { line, character: 2 }, end: { line, character: 2 } }, text: i % 2 ? '' : ' ' }],
+      contentChanges: [{ range: name, text: breaking ? 'Q' : 'P' }],
     });
     const got = await diagnosticsOf(bigUri, bigVersion, 30000);
-    latencies.push(Number(got.at - sent) / 1e6);
+    assert.strictEqual(got.params.diagnostics.some((d) => d.code === 'E032'), breaking);
+    latencies[breaking ? 'error' : 'clean'].push(Number(got.at - sent) / 1e6);
   }
-  latencies.sort((a, b) => a - b);
-  const median = latencies[Math.floor(latencies.length / 2)];
-  console.log(`diagnostics of a ${big.split('\n').length}-line domain after an edit: median ` +
-              `${median.toFixed(1)} ms, min ${latencies[0].toFixed(1)} ms, max ` +
-              `${latencies[latencies.length - 1].toFixed(1)} ms (30 ms of it is the debounce)`);
-  // A loose bound: the machine running CI may be loaded; the number above is the measurement.
-  assert(median < 2000, `diagnostics took ${median} ms`);
+  const lines = big.split('\n').length;
+  for (const [kind, what] of [['error', 'into an error (parse + check)'], ['clean', 'back to a clean model (parse + check + lint)']]) {
+    const ms = latencies[kind].sort((x, y) => x - y);
+    console.log(`diagnostics of a ${lines}-line domain after an edit ${what}: median ` +
+                `${ms[2].toFixed(1)} ms, min ${ms[0].toFixed(1)} ms, max ${ms[4].toFixed(1)} ms ` +
+                '(30 ms of it is the debounce)');
+    // A loose bound: the machine running CI may be loaded; the numbers above are the measurement.
+    assert(ms[2] < 2000, `diagnostics took ${ms[2]} ms`);
+  }
 
   // ---- shutdown and exit
   await connection.sendRequest(lsp.ShutdownRequest.type);
