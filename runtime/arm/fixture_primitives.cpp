@@ -125,7 +125,49 @@ class Press : public HandMotion {
   Eigen::Vector3d target_;
 };
 
+class Tilt : public FixtureMotion {
+ public:
+  Tilt(sim::BodyIndex robot, double angle) : FixtureMotion("tilt", robot), angle_(angle) {}
+
+ protected:
+  std::optional<std::vector<Eigen::Isometry3d>> path(const sim::World& world,
+                                                      const Eigen::Isometry3d& start,
+                                                      std::string* reason) override {
+    const auto held = world.heldObject(robot());
+    if (!held) {
+      *reason = "the hand holds nothing to tilt";
+      return std::nullopt;
+    }
+    const Eigen::Vector3d pivot = world.mouthPoint(*held).value_or(start.translation());
+    Eigen::Vector3d away = pivot - world.basePose(robot()).translation();
+    away.z() = 0;
+    if (away.norm() < 1e-6) away = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(away.normalized());
+    // The present tilt about that axis: from straight down to the tool's approach axis.
+    const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ(), tool = start.linear().col(2);
+    const double current = std::atan2(down.cross(tool).dot(axis), down.dot(tool));
+    const double turn = angle_ - current;
+    const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / kChord)));
+    std::vector<Eigen::Isometry3d> poses;
+    for (int k = 1; k <= chords; ++k) {
+      const Eigen::AngleAxisd rotation(turn * k / chords, axis);
+      Eigen::Isometry3d pose = start;
+      pose.linear() = rotation * start.linear();
+      pose.translation() = pivot + rotation * (start.translation() - pivot);
+      poses.push_back(pose);
+    }
+    return poses;
+  }
+
+ private:
+  double angle_;
+};
+
 }  // namespace
+
+std::unique_ptr<PrimitiveStep> makeTilt(sim::BodyIndex robot, double angle) {
+  return std::make_unique<Tilt>(robot, angle);
+}
 
 std::unique_ptr<PrimitiveStep> makeSwing(sim::BodyIndex robot, const Eigen::Vector3d& hinge,
                                          double angle) {

@@ -1,5 +1,5 @@
 // The steps that work articulated fixtures: swing a door along its arc, pull or push a drawer,
-// press a button (declared in stdlib/std/household.btg). Swing, pull and push need the hand to
+// press a button; and tilting a held vessel to pour (declared in stdlib/std/household.btg). Swing, pull and push need the hand to
 // grip the fixture's handle (close on it first); they move the TCP along the path the
 // articulation allows, orientation kept, and the fixture follows through the grip.
 #pragma once
@@ -19,5 +19,10 @@ std::unique_ptr<PrimitiveStep> makePull(sim::BodyIndex robot, double distance, b
 // The TCP in a straight line onto `target` (a button: the World toggles a switch whose button
 // the TCP comes within 1.5 cm of), orientation kept.
 std::unique_ptr<PrimitiveStep> makePress(sim::BodyIndex robot, const Eigen::Vector3d& target);
+
+// The held object turned to `angle` from upright about a horizontal axis through its mouth (a
+// vessel's `mouth`; else the TCP), its top leaning away from the robot for angle > 0; tilt(r, 0)
+// brings it back upright. In chords of 3 degrees.
+std::unique_ptr<PrimitiveStep> makeTilt(sim::BodyIndex robot, double angle);
 
 }  // namespace btgc::arm

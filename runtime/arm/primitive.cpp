@@ -159,6 +159,10 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                  if (!expect("press", a, {K::Body, K::Point}, e)) return nullptr;
                  return makePress(a[0].body, a[1].point);
                }));
+  registry.add("tilt", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("tilt", a, {K::Body, K::Number}, e)) return nullptr;
+                 return makeTilt(a[0].body, a[1].number);
+               }));
   registry.add("inside_point", value([](const Args& a, const EvaluationContext& c,
                                         std::string* e) -> std::optional<Value> {
                  if (!expect("inside_point", a, {K::Body, K::Body}, e)) return std::nullopt;

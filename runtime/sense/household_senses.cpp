@@ -104,9 +104,52 @@ bool realizeInside(RealizeContext& ctx, const SenseArgs& a, bool value) {
   return true;
 }
 
+// Liquid levels as fractions of the vessel's capacity (docs/worlds.md).
+constexpr double kFull = 0.9, kHalfLow = 0.35, kHalfHigh = 0.65, kEmpty = 0.1;
+
+enum class Level { Full, Half, Empty };
+
+bool atLevel(const sim::World& w, BodyIndex v, Level level) {
+  if (!w.isVessel(v)) return false;
+  const double f = w.liquidVolume(v) / w.liquidCapacity(v);
+  switch (level) {
+    case Level::Full: return f >= kFull;
+    case Level::Half: return f >= kHalfLow && f <= kHalfHigh;
+    case Level::Empty: return f <= kEmpty;
+  }
+  return false;
+}
+
+bool realizeLevel(RealizeContext& ctx, BodyIndex v, Level level, bool value) {
+  sim::World& w = ctx.world();
+  if (!w.isVessel(v)) return ctx.fail(w.name(v) + " is not a vessel (it has no `mouth` keypoint)");
+  if (atLevel(w, v, level) == value) return true;
+  // True: that level; false: the neighbouring level (half for full and empty, empty for half).
+  const double fraction = value ? (level == Level::Full ? 1.0 : level == Level::Half ? 0.5 : 0.0)
+                                : (level == Level::Half ? 0.0 : 0.5);
+  w.setLiquidVolume(v, fraction * w.liquidCapacity(v));
+  return true;
+}
+
+void addLevel(SenseRegistry& registry, const char* name, Level level, const char* summary) {
+  registry.add({name,
+                {SenseArg::Object},
+                [level](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  return atLevel(w, a[0], level);
+                },
+                [level](RealizeContext& ctx, const SenseArgs& a, bool value) {
+                  return realizeLevel(ctx, a[0], level, value);
+                },
+                0,
+                summary});
+}
+
 }  // namespace
 
 void addHouseholdSenses(SenseRegistry& registry) {
+  addLevel(registry, "liquid_full", Level::Full, "v holds at least 90 % of its capacity");
+  addLevel(registry, "liquid_half", Level::Half, "v holds 35-65 % of its capacity");
+  addLevel(registry, "liquid_empty", Level::Empty, "v holds at most 10 % of its capacity");
   using A = SenseArg;
   registry.add({"inside",
                 {A::Object, A::Body},

@@ -20,8 +20,8 @@ std::optional<double> openFraction(const sim::World& world, BodyIndex fixture);
 // x's centre lies in c's interior box and x is not held.
 bool insideOf(const sim::World& world, BodyIndex x, BodyIndex c);
 
-// inside, door_open, door_closed, switched_on, switched_off (and the liquid senses once the
-// world has vessels).
+// inside, door_open, door_closed, switched_on, switched_off, liquid_full, liquid_half,
+// liquid_empty.
 void addHouseholdSenses(SenseRegistry& registry);
 
 }  // namespace btgc::sense

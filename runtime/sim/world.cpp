@@ -99,10 +99,13 @@ void World::advance(double dt) {
   SimTK::Integrator& integ = *impl_->integrator;
   const double end = integ.getTime() + dt;
   while (integ.getTime() < end - 1e-12) {
-    double chunk_end = std::min(end, integ.getTime() + kGraspCheckInterval);
+    const double chunk_start = integ.getTime();
+    double chunk_end = std::min(end, chunk_start + kGraspCheckInterval);
     while (integ.getTime() < chunk_end - 1e-12) integ.stepTo(chunk_end);
+    const double chunk = integ.getTime() - chunk_start;
     impl_->updateGrasps();
     impl_->updateSwitches();
+    impl_->updateLiquids(chunk);
   }
 }
 
@@ -338,6 +341,8 @@ struct WorldSnapshot::Data {
   SimTK::State state;
   std::vector<RobotControl> controls;
   std::map<BodyIndex, FixtureState> switches;
+  std::map<BodyIndex, VesselState> vessels;
+  double spilled = 0;
 };
 
 double WorldSnapshot::time() const { return data_ ? data_->state.getTime() : 0.0; }
@@ -347,6 +352,8 @@ WorldSnapshot World::snapshot() const {
   data->state = impl_->state();
   for (const RobotInstance& robot : impl_->robots) data->controls.push_back(robot.control);
   data->switches = impl_->switches;
+  data->vessels = impl_->vessels;
+  data->spilled = impl_->spilled;
   WorldSnapshot out;
   out.data_ = std::move(data);
   return out;
@@ -358,6 +365,8 @@ void World::restore(const WorldSnapshot& snapshot) {
   for (std::size_t r = 0; r < impl_->robots.size(); ++r)
     impl_->robots[r].control = snapshot.data_->controls[r];
   impl_->switches = snapshot.data_->switches;
+  impl_->vessels = snapshot.data_->vessels;
+  impl_->spilled = snapshot.data_->spilled;
   SimTK::State s = snapshot.data_->state;
   impl_->reinitialize(s);
 }

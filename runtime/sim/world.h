@@ -194,6 +194,17 @@ class World {
   void setSwitchedOn(BodyIndex fixture, bool on);  // scenario set-up
   std::optional<Eigen::Vector3d> buttonPoint(BodyIndex fixture) const;
 
+  // ---- liquids (objects with a `mouth` keypoint are vessels; docs/worlds.md)
+  // A vessel tilted by θ from upright keeps at most capacity·(1 − θ/180°) and pours the rest
+  // out of its mouth at up to a quarter of its capacity per second; what pours lands in the
+  // vessel whose mouth is below (within its radius horizontally, up to 30 cm down), else spills.
+  bool isVessel(BodyIndex object) const;
+  double liquidCapacity(BodyIndex vessel) const;  // m³ (0 for a non-vessel)
+  double liquidVolume(BodyIndex vessel) const;    // m³
+  void setLiquidVolume(BodyIndex vessel, double volume);  // clamped to [0, capacity]
+  std::optional<Eigen::Vector3d> mouthPoint(BodyIndex vessel) const;  // world frame
+  double spilledVolume() const;                   // m³ poured onto nothing so far
+
   WorldStatistics statistics() const;
 
   // ---- snapshots

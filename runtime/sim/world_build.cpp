@@ -221,6 +221,7 @@ bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body
     if (world.keypoint_grasp.valid() && key == world.keypoint_grasp)
       object.grasp_point = SimTK::Vec3(offset[0], offset[1], offset[2]);
   world.objects[index] = object;
+  world.addVessel(index, body);
   world.solids.push_back(solidFor(index, shape, object.mobod, SimTK::Transform(), false));
   return true;
 }
@@ -250,6 +251,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
   w.bodies = scene.bodies;
   w.keypoint_grasp = domain.symbols.find("grasp");
   w.keypoint_button = domain.symbols.find("button");
+  w.keypoint_mouth = domain.symbols.find("mouth");
   w.robot_of_body.assign(scene.bodies.size(), std::nullopt);
   w.floor_height = 0;
   for (const model::SceneBody& body : scene.bodies) {

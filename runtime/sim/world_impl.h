@@ -108,6 +108,13 @@ struct FixtureState {
   bool pressed = false;  // a TCP is in the button's press zone (a press toggles on entering it)
 };
 
+// A vessel: an object with a `mouth` keypoint holds liquid (runtime/sim/liquids.cpp).
+struct VesselState {
+  SimTK::Vec3 mouth{0};   // the mouth keypoint, object frame
+  double capacity = 0;    // m³: the shape's volume
+  double volume = 0;      // m³ of liquid in it
+};
+
 struct ObjectInstance {
   SimTK::MobilizedBodyIndex mobod;
   SimTK::Vec3 grasp_point{0};
@@ -133,6 +140,9 @@ struct World::Impl {
   std::vector<HandleGrip> handle_grips;
   std::map<BodyIndex, FixtureState> switches;     // fixtures with a button
   Symbol keypoint_button;
+  std::map<BodyIndex, VesselState> vessels;       // objects with a mouth
+  Symbol keypoint_mouth;
+  double spilled = 0;                             // m³ poured onto nothing
   std::vector<ContactSolid> solids;
 
   std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator;
@@ -175,6 +185,10 @@ struct World::Impl {
   bool gripHandle(std::size_t robot, double width_before, double width_now);
   void releaseHandle(SimTK::State& state, std::size_t robot);
   void updateSwitches();  // the press rule, between steps
+
+  // liquids.cpp
+  void addVessel(BodyIndex object, const model::SceneBody& body);
+  void updateLiquids(double dt);  // the pour rule, between steps
 };
 
 // world_build.cpp
