@@ -299,7 +299,7 @@ json codeActions(const FeatureContext& context, const json& params) {
       out.push_back({{"title", fix.title}, {"kind", "quickfix"}, {"isPreferred", d.fixes.size() == 1},
                      {"diagnostics", {lsp_diagnostic}}, {"edit", {{"changes", edits}}}});
     }
-    if (d.kind == DiagnosticKind::DeleteNotRequired) {
+    if (d.kind == DiagnosticKind::DeleteNotRequired && a.rootFile()) {
       // Lint's suggestion: the precondition should require what the action deletes.
       const std::string atom = a.textOf(d.span);
       for (const ast::TopLevel& top : a.rootFile()->decls) {
