@@ -226,11 +226,19 @@ class Session::Impl {
     }
   }
 
-  // A document changed: every open document may import it, so all are analysed again.
+  // A document changed (or opened): it is analysed again, and so is every open document whose
+  // last analysis read it, or missed an import (which may be this file, just opened).
   void changed(const std::string& uri) {
     const Document& document = documents_.at(uri);
     overlay_.set(document.path, document.text);
-    for (const auto& [other, doc] : documents_) dirty_.insert(other);
+    dirty_.insert(uri);
+    for (const auto& [other, analysis] : analyses_) {
+      if (other == uri || !documents_.count(other)) continue;
+      bool affected = analysis->sources.find(document.path) != kNoFile;
+      for (const Diagnostic& d : analysis->diagnostics)
+        affected = affected || d.kind == DiagnosticKind::ImportNotFound;
+      if (affected) dirty_.insert(other);
+    }
   }
 
   void analyse(const std::string& uri) {
