@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Planner benchmark in one command: builds btgc_bench_plan (Release) and runs every section.
-#   bench/plan/run.sh [--only a|b|c|d] [--max-seconds S]     BUILD=dir for another build directory
+#   bench/plan/run.sh [--baseline] [--only a|b|c|d] [--max-seconds S] [--filter TEXT]
+#   BUILD=dir for another build directory. --baseline adds the previous search's times and
+#   checks that it expands exactly what the current one does.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${BUILD:-$root/build}"

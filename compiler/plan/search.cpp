@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <queue>
+#include <functional>
 
 #include "compiler/plan/subsumption_index.h"
 
@@ -33,6 +33,76 @@ std::vector<FactId> SearchResult::facts(std::uint32_t node) const {
   return out;
 }
 
+namespace {
+
+// Uniform-cost search with integer action costs up to this keeps its open list in buckets.
+constexpr double kMaxBucketCost = 1000;
+
+// The open list. Uniform-cost search with integer costs pops conditions by (g, node id), which a
+// bucket queue gives in O(1): one FIFO per g, and node ids grow in push order. Every other case
+// is a binary heap over (f, tie, node id). Both keep stale entries (superseded nodes) for the
+// caller to skip, so the two orders are the same.
+class OpenList {
+ public:
+  struct Entry {
+    double f, tie;
+    std::uint32_t node;
+    bool operator>(const Entry& o) const {
+      if (f != o.f) return f > o.f;
+      if (tie != o.tie) return tie > o.tie;
+      return node > o.node;
+    }
+  };
+  explicit OpenList(bool buckets) : buckets_(buckets) {}
+
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  std::size_t bytes() const { return bucketed_capacity_ * 4 + heap_.capacity() * sizeof(Entry); }
+  void push(const Entry& e) {
+    ++size_;
+    if (!buckets_) {
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      return;
+    }
+    auto b = static_cast<std::size_t>(e.f);
+    if (b >= bucket_.size()) bucket_.resize(b + 1);
+    std::vector<std::uint32_t>& list = bucket_[b];
+    if (list.size() == list.capacity()) bucketed_capacity_ += std::max<std::size_t>(list.capacity(), 8);
+    list.push_back(e.node);
+  }
+  // The smallest entry; the list must not be empty.
+  Entry top() {
+    if (!buckets_) return heap_.front();
+    while (head_ == bucket_[current_].size()) {  // a bucket once drained is never pushed again
+      std::vector<std::uint32_t>().swap(bucket_[current_]);
+      ++current_;
+      head_ = 0;
+    }
+    return {static_cast<double>(current_), 0, bucket_[current_][head_]};
+  }
+  void pop() {
+    --size_;
+    if (!buckets_) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      heap_.pop_back();
+      return;
+    }
+    top();
+    ++head_;
+  }
+
+ private:
+  bool buckets_;
+  std::size_t size_ = 0;
+  std::vector<Entry> heap_;
+  std::vector<std::vector<std::uint32_t>> bucket_;  // by g
+  std::size_t current_ = 0, head_ = 0;               // the next entry: bucket_[current_][head_]
+  std::size_t bucketed_capacity_ = 0;
+};
+
+}  // namespace
+
 RegressionPlanner::RegressionPlanner(const SymbolicTask& task, const TaskAnalysis& analysis)
     : task_(task), analysis_(analysis), words_(analysis.words) {
   const std::size_t a_count = task.actions.size();
@@ -50,6 +120,9 @@ RegressionPlanner::RegressionPlanner(const SymbolicTask& task, const TaskAnalysi
   }
   init_bits_.assign(words_, 0);
   for (FactId f : task.init) bits::set(init_bits_.data(), f);
+  integer_costs_ = std::all_of(task.actions.begin(), task.actions.end(), [](const GroundAction& a) {
+    return a.cost >= 0 && a.cost <= kMaxBucketCost && a.cost == static_cast<double>(static_cast<int>(a.cost));
+  });
 
   blocked_bits_.assign(a_count * words_, 0);
   for (GroundActionId a = 0; a < a_count; ++a) {
@@ -81,53 +154,50 @@ RegressionPlanner::RegressionPlanner(const SymbolicTask& task, const TaskAnalysi
 }
 
 // One search: the per-run state (Drake's Context) around the shared, immutable planner tables.
+// kFixedWords > 0 fixes the width of a condition at compile time (the common sizes, up to 256
+// facts), so every bitset loop below is unrolled; 0 reads it from the planner.
+template <std::size_t kFixedWords>
 class RegressionSearch {
  public:
   RegressionSearch(const RegressionPlanner& planner, const SearchOptions& options,
                    const Goal& goal)
-      : p_(planner), options_(options), w_(planner.words_), explored_(rankFor(planner, goal)) {
+      : p_(planner), options_(options), w_(kFixedWords ? kFixedWords : planner.words_),
+        // Only A* asks for a subset below the largest stored g (see SubsumptionIndex).
+        explored_(rankFor(planner, goal), options.mode == SearchMode::AStar),
+        open_(planner.integer_costs_ && options.mode == SearchMode::Ucs) {
     result_.words = w_;
     seen_stamp_.assign(planner.task_.actions.size(), 0);
-    scratch_.assign(w_, 0);
   }
 
   SearchResult run(const Goal& goal);
 
  private:
-  // Goal facts stay in most conditions until they are regressed away: they go last in the trie.
+  // Goal facts first in the trie (most conditions hold some of them, and they share the path),
+  // then the facts fewest actions mention.
   static std::vector<std::uint32_t> rankFor(const RegressionPlanner& planner, const Goal& goal) {
     std::vector<std::uint32_t> rank = planner.fact_rank_;
     for (FactId f : goal.facts) rank[f] = 0;
     return rank;
   }
 
-  struct OpenEntry {
-    double f, tie;
-    std::uint32_t node;
-    bool operator>(const OpenEntry& o) const {
-      if (f != o.f) return f > o.f;
-      if (tie != o.tie) return tie > o.tie;
-      return node > o.node;
-    }
-  };
-
-  std::uint32_t addNode(const Word* condition, double g, std::uint32_t parent,
-                        GroundActionId action, SearchNode::Status status);
-  const Word* cond(std::uint32_t node) const { return &result_.conditions[node * w_]; }
+  std::size_t w() const { return kFixedWords ? kFixedWords : w_; }
+  std::uint32_t addNode(const Word* condition, std::uint64_t hash, double g,
+                        std::uint32_t parent, GroundActionId action, SearchNode::Status status);
+  const Word* cond(std::uint32_t node) const { return &result_.conditions[node * w()]; }
   double heuristic(const Word* condition) const;
   void push(std::uint32_t node);
   void expand(std::uint32_t node);
   // Hash set of generated conditions -> their latest node.
-  // A slot holds (hash tag << 32 | node): the tag saves touching the arena on most mismatches.
+  // A slot holds (hash tag << 32 | node + 1), 0 when empty (so a fresh table is calloc's zero
+  // pages): the tag saves touching the arena on most mismatches.
   struct Slot {
     std::uint64_t* entry;
     std::uint64_t tag;
-    std::uint32_t node() const { return static_cast<std::uint32_t>(*entry); }
-    bool empty() const { return *entry == kEmptySlot; }
-    void set(std::uint32_t node) { *entry = tag | node; }
+    std::uint32_t node() const { return static_cast<std::uint32_t>(*entry) - 1; }
+    bool empty() const { return *entry == 0; }
+    void set(std::uint32_t node) { *entry = tag | (std::uint64_t{node} + 1); }
   };
-  static constexpr std::uint64_t kEmptySlot = ~std::uint64_t{0};
-  Slot findSlot(const Word* condition);
+  Slot findSlot(const Word* condition, std::uint64_t hash);
   void growTable();
   void noteFrontier(const Word* condition, double g, std::uint32_t node);
   bool optimal() const {
@@ -141,13 +211,19 @@ class RegressionSearch {
   const std::size_t w_;
   SearchResult result_;
   SubsumptionIndex explored_;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open_;
-  std::vector<std::uint64_t> table_;  // open addressing over generated conditions
+  OpenList open_;
+  PodArray<std::uint64_t> table_;  // open addressing over generated conditions
+  PodArray<std::uint64_t> hashes_;  // per node: its condition's hash
   std::size_t table_used_ = 0;
   std::vector<std::uint32_t> seen_stamp_;  // per action: the expansion that last considered it
   std::uint32_t stamp_ = 0;
-  std::vector<Word> scratch_;
-  std::vector<FactId> facts_scratch_;
+  struct Child {
+    std::uint64_t hash;
+    GroundActionId action;
+    std::size_t mutex_before;  // blocked candidates before this one
+  };
+  std::vector<Child> children_;  // of the expansion under way; conditions in child_words_
+  PodArray<Word> child_words_;
   // Best solution found at generation time (the optimal orders confirm it at pop time).
   std::uint32_t incumbent_ = model::kNone;
   struct Closest {
@@ -159,31 +235,36 @@ class RegressionSearch {
   std::vector<Closest> closest_;
 };
 
-std::uint32_t RegressionSearch::addNode(const Word* condition, double g, std::uint32_t parent,
-                                        GroundActionId action, SearchNode::Status status) {
+template <std::size_t W>
+std::uint32_t RegressionSearch<W>::addNode(const Word* condition, std::uint64_t hash, double g,
+                                           std::uint32_t parent, GroundActionId action,
+                                           SearchNode::Status status) {
   auto id = static_cast<std::uint32_t>(result_.nodes.size());
+  hashes_.push_back(hash);
   result_.nodes.push_back(SearchNode{g, parent, action, status});
-  result_.conditions.insert(result_.conditions.end(), condition, condition + w_);
+  result_.conditions.append(condition, w());
   return id;
 }
 
-double RegressionSearch::heuristic(const Word* condition) const {
+template <std::size_t W>
+double RegressionSearch<W>::heuristic(const Word* condition) const {
   const TaskAnalysis& a = p_.analysis_;
   double h = 0;
   switch (options_.mode) {
     case SearchMode::Ucs: return 0;
     case SearchMode::AStar:
-      bits::forEach(condition, w_, [&](FactId f) { h = std::max(h, a.h_max[f]); });
+      bits::forEach(condition, w(), [&](FactId f) { h = std::max(h, a.h_max[f]); });
       return h;
     case SearchMode::Greedy:
     case SearchMode::Weighted:
-      bits::forEach(condition, w_, [&](FactId f) { h += a.h_add[f]; });
+      bits::forEach(condition, w(), [&](FactId f) { h += a.h_add[f]; });
       return h;
   }
   return 0;
 }
 
-void RegressionSearch::push(std::uint32_t node) {
+template <std::size_t W>
+void RegressionSearch<W>::push(std::uint32_t node) {
   const SearchNode& n = result_.nodes[node];
   double h = heuristic(cond(node));
   double f = 0, tie = 0;
@@ -196,38 +277,44 @@ void RegressionSearch::push(std::uint32_t node) {
   open_.push({f, tie, node});
 }
 
-RegressionSearch::Slot RegressionSearch::findSlot(const Word* condition) {
+template <std::size_t W>
+typename RegressionSearch<W>::Slot RegressionSearch<W>::findSlot(const Word* condition,
+                                                                 std::uint64_t h) {
   std::size_t mask = table_.size() - 1;
-  std::uint64_t h = bits::hash(condition, w_);
   std::uint64_t tag = (h >> 32) << 32;
-  if (tag == (kEmptySlot & ~std::uint64_t{0xffffffff})) tag = 0;  // never looks empty
   for (std::size_t i = h & mask;; i = (i + 1) & mask) {
     std::uint64_t& entry = table_[i];
-    if (entry == kEmptySlot) return {&entry, tag};
+    if (entry == 0) return {&entry, tag};
     if ((entry & ~std::uint64_t{0xffffffff}) == tag &&
-        bits::equal(cond(static_cast<std::uint32_t>(entry)), condition, w_))
+        bits::equal(cond(static_cast<std::uint32_t>(entry) - 1), condition, w()))
       return {&entry, tag};
   }
 }
 
-void RegressionSearch::growTable() {
-  std::vector<std::uint64_t> old = std::move(table_);
-  table_.assign(std::max<std::size_t>(1024, old.size() * 2), kEmptySlot);
-  for (std::uint64_t entry : old)
-    if (entry != kEmptySlot) {
-      auto node = static_cast<std::uint32_t>(entry);
-      findSlot(cond(node)).set(node);
-    }
+template <std::size_t W>
+void RegressionSearch<W>::growTable() {
+  // Entries are distinct conditions, so each goes to the first free slot from its hash (kept
+  // per node): no condition is read again.
+  PodArray<std::uint64_t> old = std::move(table_);
+  table_ = PodArray<std::uint64_t>::zeroed(std::max<std::size_t>(1024, old.size() * 2));
+  const std::size_t mask = table_.size() - 1;
+  for (std::uint64_t entry : old) {
+    if (entry == 0) continue;
+    std::size_t i = hashes_[static_cast<std::uint32_t>(entry) - 1] & mask;
+    while (table_[i] != 0) i = (i + 1) & mask;
+    table_[i] = entry;
+  }
 }
 
-void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32_t node) {
+template <std::size_t W>
+void RegressionSearch<W>::noteFrontier(const Word* condition, double g, std::uint32_t node) {
   // Closest = fewest facts the initial state lacks, then the smallest relaxed distance from the
   // initial state (h_add), then the smallest cost to the goal.
   if (options_.closest_kept == 0) return;
-  Closest candidate{bits::countMinus(condition, p_.init_bits_.data(), w_), 0, g, node};
+  Closest candidate{bits::countMinus(condition, p_.init_bits_.data(), w()), 0, g, node};
   bool full = closest_.size() == options_.closest_kept;
   if (full && candidate.unmet > closest_.back().unmet) return;
-  bits::forEach(condition, w_, [&](FactId f) { candidate.h += p_.analysis_.h_add[f]; });
+  bits::forEach(condition, w(), [&](FactId f) { candidate.h += p_.analysis_.h_add[f]; });
   auto better = [](const Closest& a, const Closest& b) {
     if (a.unmet != b.unmet) return a.unmet < b.unmet;
     if (a.h != b.h) return a.h < b.h;
@@ -238,64 +325,85 @@ void RegressionSearch::noteFrontier(const Word* condition, double g, std::uint32
   if (closest_.size() > options_.closest_kept) closest_.pop_back();
 }
 
-std::size_t RegressionSearch::bytesInUse() const {
+template <std::size_t W>
+std::size_t RegressionSearch<W>::bytesInUse() const {
   return result_.conditions.capacity() * sizeof(Word) +
-         result_.nodes.capacity() * sizeof(SearchNode) + table_.capacity() * 8 +
-         open_.size() * sizeof(OpenEntry) + explored_.bytes() +
-         result_.expanded.capacity() * 4;
+         result_.nodes.capacity() * sizeof(SearchNode) +
+         (table_.capacity() + hashes_.capacity()) * 8 + open_.bytes() +
+         explored_.bytes() + result_.expanded.capacity() * 4;
 }
 
-void RegressionSearch::expand(std::uint32_t node) {
+template <std::size_t W>
+void RegressionSearch<W>::expand(std::uint32_t node) {
+  // Two passes: first every child's condition and hash (prefetching its hash-table slot, the
+  // search's main cache miss), then the children in the same order against the table. The order
+  // and the counts are those of generating and looking up one child at a time.
   const SymbolicTask& task = p_.task_;
   ++stamp_;
-  facts_scratch_.clear();
-  bits::forEach(cond(node), w_, [&](FactId f) { facts_scratch_.push_back(f); });
-  const double g = result_.nodes[node].g;
-  for (FactId fact : facts_scratch_) {
+  children_.clear();
+  child_words_.clear();
+  std::size_t mutex = 0;  // blocked candidates so far, in candidate order
+  const Word* c = cond(node);
+  const std::size_t mask = table_.size() - 1;
+  bits::forEach(c, w(), [&](FactId fact) {
     for (GroundActionId a : p_.achievers_[fact]) {
       if (seen_stamp_[a] == stamp_) continue;
       seen_stamp_[a] = stamp_;
-      const Word* c = cond(node);  // re-read: addNode may have moved the arena
       // Relevant (deletes nothing of c) and not mutex: pairs within c were checked when c was
       // made, pairs within pre(a) when a was found reachable, so only pre(a) x (c \ add(a)) is
       // left, and blocked_bits_ holds exactly the facts that would break it.
-      if (bits::intersects(&p_.blocked_bits_[a * w_], c, w_)) {
-        if (!bits::intersects(&p_.del_bits_[a * w_], c, w_)) ++result_.stats.pruned_mutex;
+      if (bits::intersects(&p_.blocked_bits_[a * w()], c, w())) {
+        if (!bits::intersects(&p_.del_bits_[a * w()], c, w())) ++mutex;
         continue;
       }
-      const Word* add = &p_.add_bits_[a * w_];
-      const Word* pre = &p_.pre_bits_[a * w_];
-      Word* child = scratch_.data();
-      for (std::size_t i = 0; i < w_; ++i) child[i] = (c[i] & ~add[i]) | pre[i];
-      const double child_g = g + task.actions[a].cost;
-      Slot slot = findSlot(child);
-      if (!slot.empty()) {
-        SearchNode& old = result_.nodes[slot.node()];
-        if (!optimal() || old.g <= child_g) {
-          ++result_.stats.pruned_duplicate;
-          continue;
-        }
-        // A cheaper way to an open condition: the old node is superseded (skipped at pop).
-        old.status = SearchNode::Status::Superseded;
-      }
-      // Subsumption is checked when a condition is popped, not here: one query per expansion
-      // instead of one per child, and by then more explored conditions can subsume it.
-      bool fresh_slot = slot.empty();
-      std::uint32_t id = addNode(child, child_g, node, a, SearchNode::Status::Open);
-      slot.set(id);  // the slot stays valid: the table does not grow until below
-      if (fresh_slot && ++table_used_ * 2 > table_.size()) growTable();
-      ++result_.stats.generated;
-      noteFrontier(cond(id), child_g, id);
-      if (bits::isSubset(cond(id), p_.init_bits_.data(), w_)) {
-        if (incumbent_ == model::kNone || child_g < result_.nodes[incumbent_].g) incumbent_ = id;
-        if (!optimal()) return;
-      }
-      push(id);
+      const Word* add = &p_.add_bits_[a * w()];
+      const Word* pre = &p_.pre_bits_[a * w()];
+      std::size_t at = child_words_.size();
+      child_words_.resize(at + w());
+      Word* child = child_words_.data() + at;
+      for (std::size_t i = 0; i < w(); ++i) child[i] = (c[i] & ~add[i]) | pre[i];
+      std::uint64_t hash = bits::hash(child, w());
+      __builtin_prefetch(table_.data() + (hash & mask));
+      children_.push_back({hash, a, mutex});
     }
+  });
+  const double g = result_.nodes[node].g;
+  for (std::size_t k = 0; k < children_.size(); ++k) {
+    const Child& ch = children_[k];
+    const Word* child = child_words_.data() + k * w();
+    const double child_g = g + task.actions[ch.action].cost;
+    Slot slot = findSlot(child, ch.hash);
+    if (!slot.empty()) {
+      SearchNode& old = result_.nodes[slot.node()];
+      if (!optimal() || old.g <= child_g) {
+        ++result_.stats.pruned_duplicate;
+        continue;
+      }
+      // A cheaper way to an open condition: the old node is superseded (skipped at pop).
+      old.status = SearchNode::Status::Superseded;
+    }
+    // Subsumption is checked when a condition is popped, not here: one query per expansion
+    // instead of one per child, and by then more explored conditions can subsume it.
+    bool fresh_slot = slot.empty();
+    std::uint32_t id = addNode(child, ch.hash, child_g, node, ch.action, SearchNode::Status::Open);
+    slot.set(id);  // the slot stays valid: the table does not grow until below
+    if (fresh_slot && ++table_used_ * 2 > table_.size()) growTable();
+    ++result_.stats.generated;
+    noteFrontier(cond(id), child_g, id);
+    if (bits::isSubset(cond(id), p_.init_bits_.data(), w())) {
+      if (incumbent_ == model::kNone || child_g < result_.nodes[incumbent_].g) incumbent_ = id;
+      if (!optimal()) {  // greedy stops here: count only the candidates looked at before
+        result_.stats.pruned_mutex += ch.mutex_before;
+        return;
+      }
+    }
+    push(id);
   }
+  result_.stats.pruned_mutex += mutex;
 }
 
-void RegressionSearch::finishWithSolution(std::uint32_t node) {
+template <std::size_t W>
+void RegressionSearch<W>::finishWithSolution(std::uint32_t node) {
   result_.outcome = SearchOutcome::Solved;
   result_.solution = node;
   result_.cost = result_.nodes[node].g;
@@ -303,16 +411,18 @@ void RegressionSearch::finishWithSolution(std::uint32_t node) {
     result_.plan.push_back(result_.nodes[n].action);
 }
 
-SearchResult RegressionSearch::run(const Goal& goal) {
+template <std::size_t W>
+SearchResult RegressionSearch<W>::run(const Goal& goal) {
   auto start = std::chrono::steady_clock::now();
-  std::vector<Word> root(w_, 0);
+  std::vector<Word> root(w(), 0);
   for (FactId f : goal.facts) bits::set(root.data(), f);
-  std::uint32_t root_id = addNode(root.data(), 0, model::kNone, model::kNone,
-                                  SearchNode::Status::Open);
   result_.nodes.reserve(4096);
-  result_.conditions.reserve(4096 * w_);
+  result_.conditions.reserve(4096 * w());
+  const std::uint64_t root_hash = bits::hash(root.data(), w());
+  std::uint32_t root_id = addNode(root.data(), root_hash, 0, model::kNone, model::kNone,
+                                  SearchNode::Status::Open);
   growTable();
-  findSlot(cond(root_id)).set(root_id);
+  findSlot(cond(root_id), root_hash).set(root_id);
   table_used_ = 1;
   auto finish = [&]() {
     for (const Closest& c : closest_) result_.closest.push_back(c.node);
@@ -329,14 +439,14 @@ SearchResult RegressionSearch::run(const Goal& goal) {
     result_.outcome = SearchOutcome::Unsolvable;
     return finish();
   }
-  if (bits::isSubset(cond(root_id), p_.init_bits_.data(), w_)) {
+  if (bits::isSubset(cond(root_id), p_.init_bits_.data(), w())) {
     finishWithSolution(root_id);
     return finish();
   }
   noteFrontier(cond(root_id), 0, root_id);
   push(root_id);
   while (!open_.empty()) {
-    OpenEntry top = open_.top();
+    OpenList::Entry top = open_.top();
     if (incumbent_ != model::kNone &&
         (!optimal() || top.f >= result_.nodes[incumbent_].g)) break;
     open_.pop();
@@ -366,7 +476,7 @@ SearchResult RegressionSearch::run(const Goal& goal) {
     n.status = SearchNode::Status::Expanded;
     ++result_.stats.expanded;
     result_.expanded.push_back(top.node);
-    if (options_.subsumption) explored_.insert(result_.facts(top.node), result_.nodes[top.node].g);
+    if (options_.subsumption) explored_.insert(cond(top.node), w(), n.g);
     expand(top.node);
     if (incumbent_ != model::kNone && !optimal()) break;
   }
@@ -378,9 +488,20 @@ SearchResult RegressionSearch::run(const Goal& goal) {
   return finish();
 }
 
-SearchResult RegressionPlanner::search(const Goal& goal, const SearchOptions& options) const {
-  RegressionSearch search(*this, options, goal);
+template <std::size_t kFixedWords>
+SearchResult RegressionPlanner::searchWith(const Goal& goal, const SearchOptions& options) const {
+  RegressionSearch<kFixedWords> search(*this, options, goal);
   return search.run(goal);
+}
+
+SearchResult RegressionPlanner::search(const Goal& goal, const SearchOptions& options) const {
+  switch (words_) {
+    case 1: return searchWith<1>(goal, options);
+    case 2: return searchWith<2>(goal, options);
+    case 3: return searchWith<3>(goal, options);
+    case 4: return searchWith<4>(goal, options);
+    default: return searchWith<0>(goal, options);
+  }
 }
 
 }  // namespace btgc::plan

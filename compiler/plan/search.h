@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "compiler/plan/fact_set.h"
+#include "compiler/plan/pod_array.h"
 #include "compiler/plan/symbolic_task.h"
 #include "compiler/plan/task_analysis.h"
 
@@ -66,8 +67,8 @@ struct SearchResult {
   double cost = 0;
   std::vector<GroundActionId> plan;      // actions from the initial state to the goal
   std::size_t words = 0;
-  std::vector<Word> conditions;          // node i's condition: words [i * words, (i + 1) * words)
-  std::vector<SearchNode> nodes;         // nodes[0] is the goal
+  PodArray<Word> conditions;             // node i's condition: words [i * words, (i + 1) * words)
+  PodArray<SearchNode> nodes;            // nodes[0] is the goal
   std::vector<std::uint32_t> expanded;   // node ids in expansion order
   // Frontier conditions (generated ones) with the fewest facts the initial state lacks, best first.
   std::vector<std::uint32_t> closest;
@@ -76,6 +77,9 @@ struct SearchResult {
   const Word* condition(std::uint32_t node) const { return conditions.data() + node * words; }
   std::vector<FactId> facts(std::uint32_t node) const;
 };
+
+template <std::size_t kFixedWords>
+class RegressionSearch;
 
 // Built once per task set (achiever lists, per-action bitsets) and searched once per goal.
 class RegressionPlanner {
@@ -87,7 +91,11 @@ class RegressionPlanner {
   const TaskAnalysis& analysis() const { return analysis_; }
 
  private:
+  template <std::size_t kFixedWords>
   friend class RegressionSearch;
+  template <std::size_t kFixedWords>
+  SearchResult searchWith(const Goal& goal, const SearchOptions& options) const;
+
   const SymbolicTask& task_;
   const TaskAnalysis& analysis_;
   std::size_t words_;
@@ -98,6 +106,8 @@ class RegressionPlanner {
   std::vector<Word> blocked_bits_;
   std::vector<std::uint32_t> fact_rank_;  // trie order of the subsumption index: rare facts first
   std::vector<Word> init_bits_;
+  // Every action cost is a small non-negative integer: uniform-cost search can use a bucket queue.
+  bool integer_costs_ = false;
 };
 
 }  // namespace btgc::plan
