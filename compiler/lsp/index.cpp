@@ -31,7 +31,10 @@ class IndexBuilder {
  public:
   explicit IndexBuilder(SymbolIndex& index) : index_(index) {}
 
-  void build(const std::vector<ast::File>& files) {
+  void build(const std::vector<ast::File>& files, std::size_t source_bytes) {
+    // About one name every 8 bytes of source, one declaration every 40: no reallocation storms.
+    index_.occurrences_.reserve(source_bytes / 8);
+    index_.symbols_.reserve(source_bytes / 40);
     for (const ast::File& file : files)
       for (const ast::TopLevel& top : file.decls) std::visit([&](const auto& d) { declare(d, top); }, top.decl);
     for (const ast::File& file : files)
@@ -223,8 +226,11 @@ class IndexBuilder {
   std::map<std::string, Scope> scene_objects_;
 };
 
-SymbolIndex::SymbolIndex(const std::vector<ast::File>& files, const SourceMap&) {
-  IndexBuilder(*this).build(files);
+SymbolIndex::SymbolIndex(const std::vector<ast::File>& files, const SourceMap& sources) {
+  std::size_t bytes = 0;
+  for (const ast::File& file : files)
+    if (file.file < sources.size()) bytes += sources.file(file.file).text().size();
+  IndexBuilder(*this).build(files, bytes);
 }
 
 const Occurrence* SymbolIndex::at(FileId file, std::uint32_t offset) const {
