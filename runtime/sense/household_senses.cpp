@@ -147,6 +147,17 @@ void addLevel(SenseRegistry& registry, const char* name, Level level, const char
 }  // namespace
 
 void addHouseholdSenses(SenseRegistry& registry) {
+  registry.add({"heated",
+                {SenseArg::Object},
+                [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {
+                  return w.heat(a[0]) >= kHeatedAfter;
+                },
+                [](RealizeContext& ctx, const SenseArgs& a, bool value) {
+                  ctx.world().setHeat(a[0], value ? kHeatedAfter : 0.0);
+                  return true;
+                },
+                0,
+                "x has spent at least 5 s inside a switched-on appliance"});
   addLevel(registry, "liquid_full", Level::Full, "v holds at least 90 % of its capacity");
   addLevel(registry, "liquid_half", Level::Half, "v holds 35-65 % of its capacity");
   addLevel(registry, "liquid_empty", Level::Empty, "v holds at most 10 % of its capacity");

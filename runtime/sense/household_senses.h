@@ -15,13 +15,16 @@ inline constexpr double kClosedFraction = 0.05;  // closed within 5 % of its ran
 // Where realizers put a door or drawer: open, closed, and neither (ajar).
 inline constexpr double kRealizedOpen = 0.8, kRealizedAjar = 0.25;
 
+// An object is heated once it has spent this long inside a switched-on appliance.
+inline constexpr double kHeatedAfter = 5.0;  // s
+
 // The fraction of its range the fixture's articulation is open; nullopt without one.
 std::optional<double> openFraction(const sim::World& world, BodyIndex fixture);
 // x's centre lies in c's interior box and x is not held.
 bool insideOf(const sim::World& world, BodyIndex x, BodyIndex c);
 
 // inside, door_open, door_closed, switched_on, switched_off, liquid_full, liquid_half,
-// liquid_empty.
+// liquid_empty, heated.
 void addHouseholdSenses(SenseRegistry& registry);
 
 }  // namespace btgc::sense

@@ -178,4 +178,23 @@ void World::Impl::updateSwitches() {
   }
 }
 
+void World::Impl::updateHeat(double dt) {
+  if (switches.empty() || !(dt > 0)) return;
+  const SimTK::State& s = state();
+  for (const auto& [index, sw] : switches) {
+    if (!sw.switched_on) continue;
+    auto fixture = fixtures.find(index);
+    if (fixture == fixtures.end() || !fixture->second.interior) continue;
+    std::optional<SimTK::Transform> X = linkTransform(s, index, fixture->second.interior->first);
+    if (!X) continue;
+    const SimTK::Vec3& half = fixture->second.interior->second;
+    for (const auto& [object_index, object] : objects) {
+      const SimTK::Vec3 p =
+          ~*X * matter.getMobilizedBody(object.mobod).getBodyOriginLocation(s);
+      if (std::abs(p[0]) <= half[0] && std::abs(p[1]) <= half[1] && std::abs(p[2]) <= half[2])
+        heat[object_index] += dt;
+    }
+  }
+}
+
 }  // namespace btgc::sim

@@ -174,3 +174,27 @@ TEST_CASE("a button toggles when the TCP comes to it, and again only after it le
 
 }  // namespace
 }  // namespace btgc::sim
+
+namespace btgc::sim {
+namespace {
+
+TEST_CASE("heating needs the appliance on and the object inside it") {
+  SceneBuilder b;
+  b.robot("panda", {0, 0, 0});
+  b.table();
+  BodyIndex oven = b.urdfFixture("oven", "oven.urdf", {0.62, 0, 0});
+  BodyIndex pie = b.block("pie", {0.61, 0, 0.04});
+  BodyIndex bread = b.block("bread", {0.3, 0.3, 0.02});
+  auto w = testing::buildWorld(b);
+  REQUIRE(w->hasSwitch(oven));
+  CHECK(w->buttonPoint(oven)->z() == doctest::Approx(0.445));
+  w->settle(2.0);
+  CHECK(w->heat(pie) == doctest::Approx(0));  // off: nothing heats
+  w->setSwitchedOn(oven, true);
+  w->settle(2.0);
+  CHECK(w->heat(pie) == doctest::Approx(2.0).epsilon(0.01));
+  CHECK(w->heat(bread) == doctest::Approx(0));  // on, but the bread is outside
+}
+
+}  // namespace
+}  // namespace btgc::sim

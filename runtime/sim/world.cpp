@@ -106,6 +106,7 @@ void World::advance(double dt) {
     impl_->updateGrasps();
     impl_->updateSwitches();
     impl_->updateLiquids(chunk);
+    impl_->updateHeat(chunk);
   }
 }
 
@@ -343,6 +344,7 @@ struct WorldSnapshot::Data {
   std::map<BodyIndex, FixtureState> switches;
   std::map<BodyIndex, VesselState> vessels;
   double spilled = 0;
+  std::map<BodyIndex, double> heat;
 };
 
 double WorldSnapshot::time() const { return data_ ? data_->state.getTime() : 0.0; }
@@ -354,6 +356,7 @@ WorldSnapshot World::snapshot() const {
   data->switches = impl_->switches;
   data->vessels = impl_->vessels;
   data->spilled = impl_->spilled;
+  data->heat = impl_->heat;
   WorldSnapshot out;
   out.data_ = std::move(data);
   return out;
@@ -367,6 +370,7 @@ void World::restore(const WorldSnapshot& snapshot) {
   impl_->switches = snapshot.data_->switches;
   impl_->vessels = snapshot.data_->vessels;
   impl_->spilled = snapshot.data_->spilled;
+  impl_->heat = snapshot.data_->heat;
   SimTK::State s = snapshot.data_->state;
   impl_->reinitialize(s);
 }

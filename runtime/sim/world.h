@@ -193,6 +193,10 @@ class World {
   bool switchedOn(BodyIndex fixture) const;       // false for a fixture without a switch
   void setSwitchedOn(BodyIndex fixture, bool on);  // scenario set-up
   std::optional<Eigen::Vector3d> buttonPoint(BodyIndex fixture) const;
+  // Heating: every second an object's centre spends in the interior of a fixture whose switch
+  // is on (an oven, a microwave) adds one second to its heat.
+  double heat(BodyIndex object) const;             // s
+  void setHeat(BodyIndex object, double seconds);  // scenario set-up
 
   // ---- liquids (objects with a `mouth` keypoint are vessels; docs/worlds.md)
   // A vessel tilted by θ from upright keeps at most capacity·(1 − θ/180°) and pours the rest

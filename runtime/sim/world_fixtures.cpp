@@ -88,4 +88,14 @@ std::optional<Eigen::Vector3d> World::buttonPoint(BodyIndex fixture) const {
   return std::nullopt;
 }
 
+double World::heat(BodyIndex object) const {
+  auto found = impl_->heat.find(object);
+  return found == impl_->heat.end() ? 0.0 : found->second;
+}
+
+void World::setHeat(BodyIndex object, double seconds) {
+  impl_->object(object);  // checks the role
+  impl_->heat[object] = std::max(seconds, 0.0);
+}
+
 }  // namespace btgc::sim

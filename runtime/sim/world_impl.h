@@ -143,6 +143,7 @@ struct World::Impl {
   std::map<BodyIndex, VesselState> vessels;       // objects with a mouth
   Symbol keypoint_mouth;
   double spilled = 0;                             // m³ poured onto nothing
+  std::map<BodyIndex, double> heat;               // s an object has spent in a running appliance
   std::vector<ContactSolid> solids;
 
   std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator;
@@ -185,6 +186,7 @@ struct World::Impl {
   bool gripHandle(std::size_t robot, double width_before, double width_now);
   void releaseHandle(SimTK::State& state, std::size_t robot);
   void updateSwitches();  // the press rule, between steps
+  void updateHeat(double dt);  // the heating rule: inside a switched-on appliance
 
   // liquids.cpp
   void addVessel(BodyIndex object, const model::SceneBody& body);
