@@ -1,7 +1,9 @@
 // Real-time factor (simulated seconds per wall-clock second) of the simulated world:
 //   1. the Blocks tabletop (Panda, table, 4 blocks) with the arm moving between setpoints,
 //   2. the same table and blocks (plus a 3-block stack) with no robot, at rest,
-//   3. one scripted pick-and-place trial: pick block a, put it on block b, with the assisted grasp.
+//   3. one scripted pick-and-place trial: pick block a, put it on block b, with the assisted grasp,
+//   4. the household worlds: a cabinet door pulled by its handle, two Pandas lifting a crate,
+//      a carton pouring into a cup.
 // The target is >= 10x real time, so that grounding can afford hundreds of trials.
 #include <chrono>
 #include <cmath>
@@ -123,6 +125,79 @@ int main() {
     std::snprintf(note, sizeof note, "a ends at (%.3f, %.3f, %.3f), %s b", end.x(), end.y(),
                   end.z(), on_b ? "resting on" : "NOT on");
     report("pick a, place on b (one trial)", *w, t, note);
+  }
+  // ---- the household worlds (docs/worlds.md)
+  {
+    // A cabinet on the table: the hand grips the door's handle and pulls it 8 cm round.
+    SceneBuilder b;
+    b.robot("panda", {0, 0, 0});
+    b.table();
+    BodyIndex cabinet = b.urdfFixture("cabinet", "cabinet.urdf", {0.62, 0, 0});
+    auto w = testing::buildWorld(b);
+    BodyIndex panda = *w->findBody("panda");
+    const Eigen::Vector3d h = w->linkPose(cabinet, "handle")->translation();
+    w->setJointPositions(panda, testing::handDownAbove(h.x(), h.y(), h.z()));
+    Timing t = timed(*w, [&] {
+      gripper(*w, panda, 0.0, 0.5);
+      for (int k = 1; k <= 8; ++k)
+        move(*w, panda, testing::handDownAbove(h.x() - 0.01 * k, h.y() - 0.002 * k, h.z()), 0.25);
+      gripper(*w, panda, 0.08, 0.5);
+      w->advance(1.0);
+    });
+    char note[120];
+    std::snprintf(note, sizeof note, "door at %.0f deg",
+                  w->articulation(cabinet)->position * 180 / M_PI);
+    report("cabinet: Panda pulls the door by its handle", *w, t, note);
+  }
+  {
+    // Two Pandas 1.2 m apart lift a 10 kg crate by its ends, 10 cm.
+    SceneBuilder b;
+    BodyIndex left = b.robot("left", {0, 0, 0});
+    BodyIndex right = b.robot("right", {1.2, 0, 0}, M_PI);
+    b.fixtureBox("table", {1.2, 1.0, 0.04}, {0.6, 0, -0.02});
+    BodyIndex crate = b.box("crate", btgc::model::BodyRole::Object, {0.4, 0.06, 0.1}, {0.6, 0, 0.05}, 10);
+    auto w = testing::buildWorld(b);
+    for (BodyIndex r : {left, right}) w->setJointPositions(r, testing::handDownAt(0.45, 0.15));
+    Timing t = timed(*w, [&] {
+      auto both = [&](double z, double duration) {
+        const Eigen::VectorXd from = w->setpoint(left).q, to = testing::handDownAt(0.45, z);
+        for (double s = kControlTick; s <= duration + 1e-9; s += kControlTick) {
+          for (BodyIndex r : {left, right})
+            w->setSetpoint(r, testing::minimumJerk(from, to, s, duration));
+          w->advance(kControlTick);
+        }
+      };
+      both(0.07, 1.0);
+      w->setGripperCommand(left, 0);
+      w->setGripperCommand(right, 0);
+      w->advance(0.6);
+      both(0.17, 1.5);
+      w->advance(1.0);
+    });
+    char note[120];
+    std::snprintf(note, sizeof note, "crate centre at z = %.3f m",
+                  w->pose(crate).translation().z());
+    report("two Pandas lift a 10 kg crate together", *w, t, note);
+  }
+  {
+    // A full carton lying on a pedestal pours into a cup below (the pour rule at work).
+    SceneBuilder b;
+    b.table();
+    b.fixtureBox("pedestal", {0.10, 0.10, 0.12}, {0.43, 0, 0.06});
+    BodyIndex cup = b.box("cup", btgc::model::BodyRole::Object, {0.06, 0.06, 0.08}, {0.51, 0, 0.04}, 0.05);
+    b.keypoint(cup, "mouth", {0, 0, 0.04});
+    BodyIndex carton = b.box("carton", btgc::model::BodyRole::Object, {0.06, 0.06, 0.08}, {0.45, 0.2, 0.04}, 0.05);
+    b.keypoint(carton, "mouth", {0, 0, 0.04});
+    auto w = testing::buildWorld(b);
+    Eigen::Isometry3d lying = Eigen::Isometry3d::Identity();
+    lying.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    lying.translation() = Eigen::Vector3d(0.45, 0, 0.15);
+    w->setObjectPose(carton, lying);
+    w->setLiquidVolume(carton, w->liquidCapacity(carton));
+    Timing t = timed(*w, [&] { w->advance(4.0); });
+    char note[120];
+    std::snprintf(note, sizeof note, "cup %.0f %% full", 100 * w->liquidVolume(cup) / w->liquidCapacity(cup));
+    report("pouring: a carton over a cup", *w, t, note);
   }
   {
     // What a grounding trial pays before it starts: building a world, or restoring a snapshot.
