@@ -371,7 +371,9 @@ class ContextualProposer : public ModelProposer {
   // enough: the precondition goes. Consistent only for some type of one parameter (placing on a
   // table that is not clear works, on a cup that is not does not): a copy of the action narrowed
   // to that type goes without it.
-  std::size_t relaxLifted(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
+  // `pre` is taken by value and `s` is not used after addSchema(): adding a schema reallocates
+  // ctx.schemas, and callers pass literals of the schema's own model.
+  std::size_t relaxLifted(GroundingContext& ctx, std::uint32_t schema, const Literal pre,
                           std::size_t& budget) {
     if (budget < kTargetedTrials) return 0;
     SchemaState& s = ctx.schemas[schema];
@@ -417,8 +419,8 @@ class ContextualProposer : public ModelProposer {
       narrowed.decl.name = ctx.domain.symbols.intern(name + "_" + type);
       narrowed.source = model::kNone;
       narrowed.specialized = true;
-      std::uint32_t added = ctx.addSchema(std::move(narrowed));
       std::string param = ctx.domain.nameOf(s.schema.decl.params[split->first].name);
+      std::uint32_t added = ctx.addSchema(std::move(narrowed));  // `s` dangles from here on
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
            name + " without " + text + " ended consistent in every trial where " + param + " was a " +
@@ -473,7 +475,8 @@ class ContextualProposer : public ModelProposer {
     for (std::uint32_t i = 0; i < ctx.schemas.size() && budget >= kTargetedTrials; ++i) {
       const ActionModel* m = currentModel(ctx, i);
       if (!m || ctx.schemas[i].schema.specialized) continue;
-      for (const Literal& l : m->pre) {
+      const std::vector<Literal> pre = m->pre;  // relaxLifted may add schemas: `m` can dangle
+      for (const Literal& l : pre) {
         if (l.negated) continue;
         bool added = false;
         for (std::uint32_t j = 0; j < ctx.schemas.size() && !added; ++j)

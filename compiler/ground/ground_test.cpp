@@ -3,6 +3,10 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "compiler/ground/testing/ground_test_util.h"
 #include "compiler/ground/testing/tabletop_world.h"
 
@@ -124,6 +128,39 @@ TEST_CASE("a domain without action models grounds from its policy templates") {
   for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
   for (const GroundedAction& a : r.actions) INFO(a.schema.name(*r.domain) << ": " << text(r, a) << " " << a.note);
   CHECK(r.complete);
+}
+
+TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {
+  // Every holes, bare and defects variant of the seven task sets, in the symbolic world: the
+  // engine must always end with a report, complete or not (a proposer once kept a reference
+  // into the schema list across adding a narrowed schema, and crashed on Storage from bare).
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(BTGC_SOURCE_ROOT) + "/examples")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find("_bare.btg") != std::string::npos || name.find("_holes.btg") != std::string::npos ||
+        name.find("_defects.btg") != std::string::npos)
+      files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 14);
+  for (const std::string& file : files) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    auto d = checkText(text.str());
+    for (std::uint64_t seed : {1, 2}) {
+      CAPTURE(file);
+      CAPTURE(seed);
+      GroundOptions options;
+      options.seed = seed;
+      GroundResult r = groundFake(*d, options);
+      std::size_t tasks = 0;
+      for (const model::TaskSet& set : d->task_sets) tasks += set.tasks.size();
+      CHECK(r.tasks.size() == tasks);
+      if (file.find("/blocks_") != std::string::npos || file.find("/cover_") != std::string::npos)
+        CHECK(r.complete);
+    }
+  }
 }
 
 }  // namespace
