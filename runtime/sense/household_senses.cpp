@@ -104,8 +104,12 @@ bool realizeInside(RealizeContext& ctx, const SenseArgs& a, bool value) {
   return true;
 }
 
-// Liquid levels as fractions of the vessel's capacity (docs/worlds.md).
-constexpr double kFull = 0.9, kHalfLow = 0.35, kHalfHigh = 0.65, kEmpty = 0.1;
+// Liquid levels as fractions of the vessel's capacity (docs/worlds.md). The three levels
+// partition [0, 1] — a vessel is always in exactly one, as the symbolic models assume — and the
+// bands are symmetric, so when a vessel pours into an empty one of the same size the source
+// leaves "full" in the same instant the target leaves "empty": there is no moment in between in
+// which a reactive tree would see neither a pour's preconditions nor its effects.
+constexpr double kFullAbove = 0.75, kEmptyBelow = 0.25;
 
 enum class Level { Full, Half, Empty };
 
@@ -113,9 +117,9 @@ bool atLevel(const sim::World& w, BodyIndex v, Level level) {
   if (!w.isVessel(v)) return false;
   const double f = w.liquidVolume(v) / w.liquidCapacity(v);
   switch (level) {
-    case Level::Full: return f >= kFull;
-    case Level::Half: return f >= kHalfLow && f <= kHalfHigh;
-    case Level::Empty: return f <= kEmpty;
+    case Level::Full: return f > kFullAbove;
+    case Level::Half: return f >= kEmptyBelow && f <= kFullAbove;
+    case Level::Empty: return f < kEmptyBelow;
   }
   return false;
 }
@@ -158,9 +162,9 @@ void addHouseholdSenses(SenseRegistry& registry) {
                 },
                 0,
                 "x has spent at least 5 s inside a switched-on appliance"});
-  addLevel(registry, "liquid_full", Level::Full, "v holds at least 90 % of its capacity");
-  addLevel(registry, "liquid_half", Level::Half, "v holds 35-65 % of its capacity");
-  addLevel(registry, "liquid_empty", Level::Empty, "v holds at most 10 % of its capacity");
+  addLevel(registry, "liquid_full", Level::Full, "v holds more than 75 % of its capacity");
+  addLevel(registry, "liquid_half", Level::Half, "v holds 25-75 % of its capacity");
+  addLevel(registry, "liquid_empty", Level::Empty, "v holds less than 25 % of its capacity");
   using A = SenseArg;
   registry.add({"inside",
                 {A::Object, A::Body},
