@@ -5,12 +5,17 @@
 // large block in place or remaps its pages (glibc uses mremap for mmapped blocks): no copy.
 #pragma once
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <algorithm>
 #include <new>
 #include <type_traits>
 #include <utility>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace btgc::plan {
 
@@ -33,6 +38,7 @@ class PodArray {
     a.data_ = static_cast<T*>(std::calloc(n, sizeof(T)));
     if (!a.data_ && n) throw std::bad_alloc();
     a.size_ = a.capacity_ = n;
+    a.adviseHugePages();
     return a;
   }
   void swap(PodArray& o) noexcept {
@@ -61,6 +67,7 @@ class PodArray {
     if (!grown) throw std::bad_alloc();
     data_ = static_cast<T*>(grown);
     capacity_ = n;
+    adviseHugePages();
   }
   void clear() { size_ = 0; }
   void push_back(const T& value) {
@@ -84,6 +91,18 @@ class PodArray {
   }
 
  private:
+  // Large arrays ask for transparent huge pages (where the system hands them out on request):
+  // the search reads its hash table and trie at random, and with 4 KiB pages nearly every access
+  // is a TLB miss, and every page a fault when first touched.
+  void adviseHugePages() {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    if (capacity_ * sizeof(T) < 2 * kHuge) return;
+    auto begin = (reinterpret_cast<std::uintptr_t>(data_) + kHuge - 1) & ~(kHuge - 1);
+    auto end = (reinterpret_cast<std::uintptr_t>(data_) + capacity_ * sizeof(T)) & ~(kHuge - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+  }
   void grow(std::size_t at_least) { reserve(std::max(at_least, capacity_ ? 2 * capacity_ : 16)); }
 
   T* data_ = nullptr;

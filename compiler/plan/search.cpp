@@ -214,6 +214,7 @@ class RegressionSearch {
   OpenList open_;
   PodArray<std::uint64_t> table_;  // open addressing over generated conditions
   PodArray<std::uint64_t> hashes_;  // per node: its condition's hash
+  PodArray<std::uint8_t> replaced_;  // per node: a cheaper node took its slot
   std::size_t table_used_ = 0;
   std::vector<std::uint32_t> seen_stamp_;  // per action: the expansion that last considered it
   std::uint32_t stamp_ = 0;
@@ -241,6 +242,7 @@ std::uint32_t RegressionSearch<W>::addNode(const Word* condition, std::uint64_t 
                                            SearchNode::Status status) {
   auto id = static_cast<std::uint32_t>(result_.nodes.size());
   hashes_.push_back(hash);
+  replaced_.push_back(0);
   result_.nodes.push_back(SearchNode{g, parent, action, status});
   result_.conditions.append(condition, w());
   return id;
@@ -293,16 +295,17 @@ typename RegressionSearch<W>::Slot RegressionSearch<W>::findSlot(const Word* con
 
 template <std::size_t W>
 void RegressionSearch<W>::growTable() {
-  // Entries are distinct conditions, so each goes to the first free slot from its hash (kept
-  // per node): no condition is read again.
-  PodArray<std::uint64_t> old = std::move(table_);
-  table_ = PodArray<std::uint64_t>::zeroed(std::max<std::size_t>(1024, old.size() * 2));
+  // Every node is in the table but those a cheaper node replaced, and entries are distinct
+  // conditions: so the nodes go in id order (reading their stored hashes in sequence) each to the
+  // first free slot from its hash, and no condition is read again.
+  table_ = PodArray<std::uint64_t>::zeroed(std::max<std::size_t>(1024, table_.size() * 2));
   const std::size_t mask = table_.size() - 1;
-  for (std::uint64_t entry : old) {
-    if (entry == 0) continue;
-    std::size_t i = hashes_[static_cast<std::uint32_t>(entry) - 1] & mask;
+  for (std::uint32_t node = 0; node < hashes_.size(); ++node) {
+    if (replaced_[node]) continue;
+    std::uint64_t h = hashes_[node];
+    std::size_t i = h & mask;
     while (table_[i] != 0) i = (i + 1) & mask;
-    table_[i] = entry;
+    table_[i] = ((h >> 32) << 32) | (std::uint64_t{node} + 1);
   }
 }
 
@@ -329,7 +332,7 @@ template <std::size_t W>
 std::size_t RegressionSearch<W>::bytesInUse() const {
   return result_.conditions.capacity() * sizeof(Word) +
          result_.nodes.capacity() * sizeof(SearchNode) +
-         (table_.capacity() + hashes_.capacity()) * 8 + open_.bytes() +
+         (table_.capacity() + hashes_.capacity()) * 8 + replaced_.capacity() + open_.bytes() +
          explored_.bytes() + result_.expanded.capacity() * 4;
 }
 
@@ -381,6 +384,7 @@ void RegressionSearch<W>::expand(std::uint32_t node) {
       }
       // A cheaper way to an open condition: the old node is superseded (skipped at pop).
       old.status = SearchNode::Status::Superseded;
+      replaced_[slot.node()] = 1;
     }
     // Subsumption is checked when a condition is popped, not here: one query per expansion
     // instead of one per child, and by then more explored conditions can subsume it.

@@ -132,28 +132,37 @@ bool SubsumptionIndex::containsSubsetOf(const Word* query, double bound) const {
   return walkBounded(query, bound);
 }
 
-// Every stored set qualifies by cost: only the facts matter.
+// Every stored set qualifies by cost: only the facts matter. A run is tested 64 edges at a time
+// without branches (which edges' facts the query holds, as a mask), then only its matches are
+// followed: most edges miss, and a branch per edge would be mispredicted half the time.
 bool SubsumptionIndex::walk(const Word* query) const {
   stack_.clear();
   stack_.push_back(root_);
   std::size_t visited = 0;
-  bool found = false;
-  while (!found && !stack_.empty()) {
+  while (!stack_.empty()) {
     Run run = stack_.back();
     stack_.pop_back();
-    const Edge* e = edges_.data() + run.first;
-    for (const Edge* end = e + run.count; e != end; ++e) {
-      ++visited;
-      if (!bits::test(query, e->fact & ~kEnds)) continue;
-      if (e->fact & kEnds) {
-        found = true;
-        break;
+    visited += run.count;
+    for (std::uint32_t base = 0; base < run.count; base += 64) {
+      const Edge* e = edges_.data() + run.first + base;
+      const std::uint32_t n = std::min<std::uint32_t>(64, run.count - base);
+      std::uint64_t hits = 0;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        FactId f = e[i].fact & ~kEnds;
+        hits |= ((query[f >> 6] >> (f & 63)) & 1) << i;
       }
-      stack_.push_back({e->first, e->count});
+      for (; hits; hits &= hits - 1) {
+        const Edge& hit = e[__builtin_ctzll(hits)];
+        if (hit.fact & kEnds) {
+          visited_ += visited;
+          return true;
+        }
+        stack_.push_back({hit.first, hit.count});
+      }
     }
   }
   visited_ += visited;
-  return found;
+  return false;
 }
 
 bool SubsumptionIndex::walkBounded(const Word* query, double bound) const {
