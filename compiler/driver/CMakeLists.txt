@@ -33,7 +33,8 @@ target_sources(btgc_driver PRIVATE ground_command.cpp)
 target_link_libraries(btgc_driver PRIVATE btgc_ground btgc_ground_testing btgc_trial)
 
 # btgc plan and btgc export.
-target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_test.cpp)
+target_sources(btgc_driver_test PRIVATE plan_command_test.cpp export_command_test.cpp
+                                        ground_command_test.cpp)
 
 # btgc check also loads every scene into the simulator (URDF files, simulable bodies).
 target_link_libraries(btgc_driver PRIVATE btgc_sim)
