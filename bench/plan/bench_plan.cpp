@@ -15,10 +15,13 @@
 // both searches expanded the same conditions in the same order with the same counts ("same").
 //
 //   btgc_bench_plan [--only a|b|c|d] [--max-seconds S] [--examples DIR] [--baseline]
-//                   [--filter TEXT] [--no-subsumption] [--no-mutex]
+//                   [--repeat N] [--filter TEXT] [--no-subsumption] [--no-mutex]
+// --repeat N: short rows run up to N times (default 5) and keep the fastest; 1 gives the cold
+// numbers of a fresh process.
 #include <sys/resource.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -44,6 +47,7 @@ struct Flags {
   bool baseline = false;
   std::string filter;       // only rows whose problem name contains it
   double max_seconds = 30;
+  int repeat = 5;           // runs of a short row (the fastest is kept); 1: cold numbers
 } g_flags;
 
 double cpuSeconds() {
@@ -156,6 +160,7 @@ void printRow(const std::string& name, SearchMode mode, const Measured& m, const
 struct Totals {
   std::size_t expanded = 0, goals = 0, solved = 0;
   double search_s = 0, total_s = 0, base_search_s = 0, base_total_s = 0, mib = 0;
+  double prepare_s = 0, tree_s = 0;
 };
 
 // Measures, prints and returns one row (the current engine's measurement).
@@ -164,7 +169,7 @@ Measured row(const std::string& name, const model::Domain& d, std::uint32_t set,
   // Short rows run several times, alternating engines, and keep each engine's fastest run: the
   // first run of a row is cold (caches, fresh pages), and a shared machine adds noise.
   Measured m, base;
-  for (int run = 0; run < 5; ++run) {
+  for (int run = 0; run < g_flags.repeat; ++run) {
     Measured now = measure(d, set, mode, scope, max_expansions, Engine::Current);
     if (run == 0 || now.total() < m.total()) m = std::move(now);
     if (g_flags.baseline) {
@@ -180,6 +185,8 @@ Measured row(const std::string& name, const model::Domain& d, std::uint32_t set,
     totals->solved += m.solved;
     totals->search_s += m.search_s;
     totals->total_s += m.total();
+    totals->prepare_s += m.prepare_s;
+    totals->tree_s += m.tree_s;
     totals->base_search_s += base.search_s;
     totals->base_total_s += base.total();
     totals->mib = std::max(totals->mib, m.search_mib);
@@ -191,9 +198,9 @@ bool selected(const std::string& name) {
   return g_flags.filter.empty() || name.find(g_flags.filter) != std::string::npos;
 }
 
-// An expansion cap derived from a time budget (a million expansions per second is well above
-// what either engine reaches); a row that hits it shows "-" as its cost.
-std::size_t capFor(double seconds) { return static_cast<std::size_t>(seconds * 1e6); }
+// An expansion cap derived from a time budget (500k expansions per second, the caps of the
+// earlier benchmark runs); a row that hits it shows "-" as its cost.
+std::size_t capFor(double seconds) { return static_cast<std::size_t>(seconds * 5e5); }
 
 void examples(const std::string& dir) {
   std::printf("\n(a) the seven task sets of examples/ (21 goals), hand-written models, explored trees\n");
@@ -225,6 +232,8 @@ void examples(const std::string& dir) {
       std::printf(" %11.3f %10.3f %10s %6.2fx", all.base_search_s * 1e3, all.base_total_s * 1e3,
                   "", all.total_s > 0 ? all.base_total_s / all.total_s : 0.0);
     std::printf("   (%zu/%zu goals solved)\n", all.solved, all.goals);
+    std::printf("%-30s %-7s grounding and analysis %.3f ms, search %.3f ms, trees %.3f ms\n", "",
+                "", all.prepare_s * 1e3, all.search_s * 1e3, all.tree_s * 1e3);
   }
 }
 
@@ -289,12 +298,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--examples") && i + 1 < argc) examples_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) g_flags.filter = argv[++i];
     else if (!std::strcmp(argv[i], "--baseline")) g_flags.baseline = true;
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) g_flags.repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--no-subsumption")) g_flags.subsumption = false;
     else if (!std::strcmp(argv[i], "--no-mutex")) g_flags.mutexes = false;
     else {
       std::fprintf(stderr,
                    "usage: %s [--only a|b|c|d] [--max-seconds S] [--examples DIR] [--baseline]\n"
-                   "          [--filter TEXT] [--no-subsumption] [--no-mutex]\n",
+                   "          [--repeat N] [--filter TEXT] [--no-subsumption] [--no-mutex]\n",
                    argv[0]);
       return 2;
     }

@@ -29,7 +29,15 @@ class TreeBuilder {
  public:
   TreeBuilder(const SymbolicTask& task, const SearchResult& search, const TreeOptions& options)
       : task_(task), search_(search), options_(options),
-        children_(search.nodes.size()), included_(search.nodes.size(), false) {}
+        children_(search.nodes.size()), included_(search.nodes.size(), false) {
+    // Conditions print their facts in reading order; rank every fact once instead of comparing
+    // predicates and argument lists in every condition.
+    std::vector<FactId> all(task.numFacts());
+    for (FactId f = 0; f < all.size(); ++f) all[f] = f;
+    all = readingOrder(task, std::move(all));
+    reading_rank_.resize(all.size());
+    for (std::uint32_t r = 0; r < all.size(); ++r) reading_rank_[all[r]] = r;
+  }
 
   void include(std::uint32_t node) {
     // With its ancestors, so every included node hangs under the root.
@@ -74,7 +82,11 @@ class TreeBuilder {
 
   // Appends the condition leaves of `facts` to `out`.
   void appendConditions(const std::vector<FactId>& facts, std::vector<model::BtNode>& out) const {
-    for (FactId f : readingOrder(task_, facts)) out.push_back(leaf(f));
+    std::vector<FactId> ordered = facts;
+    std::sort(ordered.begin(), ordered.end(),
+              [&](FactId a, FactId b) { return reading_rank_[a] < reading_rank_[b]; });
+    out.reserve(out.size() + ordered.size() + 1);  // + 1: the action that often follows
+    for (FactId f : ordered) out.push_back(leaf(f));
   }
 
   // A condition as one node: a single leaf, or a (non-reactive: leaves never run) Sequence.
@@ -93,6 +105,7 @@ class TreeBuilder {
     if (children_[node].empty()) return conditionNode(facts);
     model::BtNode fb;
     fb.kind = fallback();
+    fb.children.reserve(1 + children_[node].size());
     if (!facts.empty()) fb.children.push_back(conditionNode(facts));
     appendBranches(children_[node], fb.children);
     return fb;
@@ -117,6 +130,7 @@ class TreeBuilder {
       flush();
       model::BtNode seq;
       seq.kind = sequence();
+      seq.children.reserve(2);
       seq.children.push_back(subtree(kid));
       seq.children.push_back(actionLeaf(search_.nodes[kid].action));
       out.push_back(std::move(seq));
@@ -180,6 +194,7 @@ class TreeBuilder {
   const TreeOptions& options_;
   std::vector<std::vector<std::uint32_t>> children_;
   std::vector<bool> included_;
+  std::vector<std::uint32_t> reading_rank_;  // per fact: its place in readingOrder
 };
 
 }  // namespace
