@@ -4,7 +4,8 @@
 // DFA caches while it parses, and later parses in the process (what the language server sees)
 // are faster.
 //
-//   btgc_bench_parse FILE [--repeat N]      (bench/parse/run.sh generates FILE and runs this)
+//   btgc_bench_parse FILE [--repeat N] [--errors N]   (bench/parse/run.sh generates FILE)
+// --errors N: the file is meant to have N errors (the did-you-mean benchmark), not none.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -42,8 +43,11 @@ int main(int argc, char** argv) {
   }
   const std::string path = argv[1];
   int repeat = 5;
-  for (int i = 2; i + 1 < argc; ++i)
+  long expected_errors = 0;
+  for (int i = 2; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--errors") expected_errors = std::atol(argv[i + 1]);
+  }
 
   RealFileSystem fs;
   FileSystem::Status status;
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
   std::printf("peak RSS       %8.1f MB\n", peakRssKilobytes() / 1024.0);
   std::printf("diagnostics    %zu errors, %zu lint warnings (the domain is synthetic, not sensible)\n",
               errors, diagnostics - errors);
-  // The generated domain is valid: an error means the checker (or the generator) is wrong.
-  return errors == 0 ? 0 : 1;
+  // The generated domain is valid (or has exactly the errors it was written with): anything else
+  // means the checker (or the generator) is wrong.
+  return errors == static_cast<std::size_t>(expected_errors) ? 0 : 1;
 }

@@ -7,6 +7,10 @@ The defaults give ~50,000 lines: 2,000 predicates, 5,000 actions, 100 policy tem
 with 300 objects and a task set. Every name resolves and every literal is well typed, so
 `btgc check` must accept it without a diagnostic (the benchmark fails otherwise). Seeded: the same
 arguments always write the same file.
+
+--unknown N instead writes N more actions, each with a precondition on a predicate nobody
+declares (a misspelling of a declared one: one character changed, or two adjacent ones swapped):
+N errors, each with a "did you mean" search over every predicate.
 """
 import argparse
 import random
@@ -21,6 +25,7 @@ def main():
     ap.add_argument("--policies", type=int, default=100)
     ap.add_argument("--objects", type=int, default=300)
     ap.add_argument("--tasks", type=int, default=100)
+    ap.add_argument("--unknown", type=int, default=0)
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     rng = random.Random(args.seed)
@@ -66,6 +71,29 @@ def main():
             f"  del: HandEmpty(r), {lit(a, 'x', 's')};",
             f"  policy: grasp_{i % args.policies} | grasp_{(i * 7 + 3) % args.policies};",
             f"  cost: {1 + i % 3};",
+            "}",
+            "",
+        ]
+
+    declared = {f"P{p}" for p in range(args.predicates)}
+    written = set()
+    for i in range(args.unknown):
+        while True:  # a distinct misspelling of a declared predicate
+            name = f"P{rng.randrange(args.predicates)}"
+            k = rng.randrange(1, len(name))
+            if rng.randrange(2) and k + 1 < len(name) and name[k] != name[k + 1]:
+                wrong = name[:k] + name[k + 1] + name[k] + name[k + 2:]  # adjacent transposition
+            else:
+                wrong = name[:k] + rng.choice("QRSTUVWXYZ") + name[k + 1:]  # one substitution
+            if wrong not in written and wrong not in declared:
+                break
+        written.add(wrong)
+        lines += [
+            f"action U{i}(r: arm, x: kind_{i % args.types}, s: surface) {{",
+            f"  pre: HandEmpty(r), {wrong}(x, s);",
+            "  add: Holding(r, x);",
+            "  del: HandEmpty(r);",
+            "  policy: grasp_0;",
             "}",
             "",
         ]

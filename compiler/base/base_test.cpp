@@ -34,3 +34,31 @@ TEST_CASE("closest name suggests plausible typos only") {
   CHECK(closestName("handempty", names) == "HandEmpty");
   CHECK_FALSE(closestName("Teleport", names).has_value());
 }
+
+TEST_CASE("a transposition of two adjacent characters is one edit") {
+  CHECK(editDistance("Hodling", "Holding") == 1);
+  CHECK(editDistance("ab", "ba") == 1);
+  CHECK(editDistance("ca", "abc") == 3);  // optimal string alignment: no substring edited twice
+  CHECK(editDistance("kitten", "sitting") == 3);
+  CHECK(editDistance("", "abc") == 3);
+  // "Pikc" is two edits away by Levenshtein, more than a 4-letter name allows; one by OSA.
+  std::vector<std::string> names{"Pick", "Place"};
+  CHECK(closestName("Pikc", names) == "Pick");
+}
+
+TEST_CASE("the bounded distance is exact up to its limit") {
+  const char* words[] = {"", "a", "ab", "ba", "abc", "acb", "Holding", "Hodling", "HandEmpty",
+                         "handempty", "On", "Clear", "Cleared", "kitten", "sitting"};
+  for (const char* x : words)
+    for (const char* y : words) {
+      std::size_t exact = editDistance(x, y);
+      for (std::size_t limit = 0; limit <= 9; ++limit) {
+        CAPTURE(x);
+        CAPTURE(y);
+        CAPTURE(limit);
+        std::size_t bounded = editDistanceAtMost(x, y, limit);
+        if (exact <= limit) CHECK(bounded == exact);
+        else CHECK(bounded > limit);
+      }
+    }
+}

@@ -70,11 +70,10 @@ void addDidYouMean(Diagnostic& d, const std::string& suggestion, const std::vect
 void UnknownNames::add(DiagnosticKind kind, const ast::Name& use,
                        const std::vector<std::string>& candidates, std::vector<std::string> args,
                        std::string hint) {
-  for (Entry& e : entries_) {
-    if (e.kind == kind && e.name == use.text) {
-      e.uses.push_back(use.span);
-      return;
-    }
+  auto [it, fresh] = index_.emplace(std::make_pair(kind, use.text), entries_.size());
+  if (!fresh) {
+    entries_[it->second].uses.push_back(use.span);
+    return;
   }
   if (args.empty()) args.push_back(use.text);
   entries_.push_back({kind, use.text, std::move(args), std::move(hint),
@@ -98,11 +97,14 @@ std::optional<std::uint32_t> CheckContext::find(const std::string& name, DeclKin
   return it->second.index;
 }
 
-std::vector<std::string> CheckContext::namesOf(DeclKind kind) const {
-  std::vector<std::string> names;
+const std::vector<std::string>& CheckContext::namesOf(DeclKind kind) const {
+  auto& [built_from, names] = names_of_kind[kind];
+  if (built_from == globals.size()) return names;
+  names.clear();
   for (const auto& [name, ref] : globals)
     if (ref.kind == kind) names.push_back(name);
   std::sort(names.begin(), names.end());  // deterministic tie-breaking in closestName
+  built_from = globals.size();
   return names;
 }
 

@@ -60,6 +60,7 @@ class UnknownNames {
   };
   DiagnosticSink& sink_;
   std::vector<Entry> entries_;
+  std::map<std::pair<DiagnosticKind, std::string>, std::size_t> index_;  // into entries_
 };
 
 // The declarations of the loaded files, in dependency order (a file after its imports), with the
@@ -102,11 +103,14 @@ struct CheckContext {
   // Objects that actions may name as constants: every scene body and task-set object, by name
   // (the first declaration of a name gives its type).
   std::map<std::string, model::TypeId> constants;
+  // namesOf's lists, and the size of `globals` they were built from (names are only added).
+  mutable std::map<DeclKind, std::pair<std::size_t, std::vector<std::string>>> names_of_kind;
 
   // --- queries
   std::optional<std::uint32_t> find(const std::string& name, DeclKind kind) const;
-  // All names of a kind, for "did you mean".
-  std::vector<std::string> namesOf(DeclKind kind) const;
+  // All names of a kind, sorted, for "did you mean". Built once per kind (and again if a
+  // declaration was added since): thousands of unknown names each ask for the list.
+  const std::vector<std::string>& namesOf(DeclKind kind) const;
   // "'grasped' is a sense, not a predicate" when the name is declared as another kind.
   std::string otherKindHint(const std::string& name, DeclKind wanted) const;
   // Subtyping that treats unresolved and broken types as compatible with everything.
