@@ -215,12 +215,43 @@ class Linter {
     return false;
   }
 
+  // What two actions with the same model share under any renaming of parameters: the parameter
+  // types and, per clause, the literals with their parameters left anonymous (both as multisets,
+  // sorted). Only actions with equal signatures can be duplicates, so W007 compares only those.
+  static std::vector<std::uint32_t> renamingFreeSignature(const ActionSchema& a) {
+    std::vector<std::uint32_t> out;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> types;
+    for (const Parameter& p : a.params) types.emplace_back(p.type.is_object, p.type.object_type);
+    std::sort(types.begin(), types.end());
+    out.push_back(static_cast<std::uint32_t>(types.size()));
+    for (const auto& [is_object, type] : types) out.insert(out.end(), {is_object, type});
+    for (const LiteralSet* set : {&a.pre, &a.add, &a.del}) {
+      std::vector<std::vector<std::uint32_t>> literals;
+      for (const Literal& l : set->literals) {
+        std::vector<std::uint32_t> literal{l.predicate, l.negated,
+                                           static_cast<std::uint32_t>(l.args.size())};
+        for (const Term& t : l.args)
+          literal.insert(literal.end(), {static_cast<std::uint32_t>(t.kind),
+                                         t.kind == Term::Kind::Constant ? t.constant.id : 0u});
+        literals.push_back(std::move(literal));
+      }
+      std::sort(literals.begin(), literals.end());
+      out.push_back(static_cast<std::uint32_t>(literals.size()));
+      for (const auto& literal : literals) out.insert(out.end(), literal.begin(), literal.end());
+    }
+    return out;
+  }
+
   void duplicateActions() {
     auto hasHole = [](const ActionSchema& a) { return a.pre.hole || a.add.hole || a.del.hole; };
+    // Earlier actions without holes by signature, in declaration order: the first earlier action
+    // with the same model is found as before, in O(actions) when signatures differ.
+    std::map<std::vector<std::uint32_t>, std::vector<std::size_t>> earlier_by_signature;
     for (std::size_t j = 0; j < d_.actions.size(); ++j) {
       if (hasHole(d_.actions[j])) continue;  // holes will be filled differently
-      for (std::size_t i = 0; i < j; ++i) {
-        if (hasHole(d_.actions[i]) || !sameModel(d_.actions[i], d_.actions[j])) continue;
+      std::vector<std::size_t>& earlier = earlier_by_signature[renamingFreeSignature(d_.actions[j])];
+      for (std::size_t i : earlier) {
+        if (!sameModel(d_.actions[i], d_.actions[j])) continue;
         const ActionSchema &first = d_.actions[i], &again = d_.actions[j];
         if (Diagnostic* w = out_.report(DiagnosticKind::DuplicateAction, again.span,
                                         {name(again.name), name(first.name)})) {
@@ -229,6 +260,7 @@ class Linter {
         }
         break;
       }
+      earlier.push_back(j);
     }
   }
 
