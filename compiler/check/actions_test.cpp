@@ -49,6 +49,23 @@ action A(r: arm, x: block) {
   CHECK(c.first("E042")->notes.at(0).message == "parameter declared here");
 }
 
+TEST_CASE("a misspelling with two characters swapped gets its suggestion, once per name") {
+  // "Hodling" is one transposition from "Holding" (two edits by Levenshtein, which allows two
+  // for a 7-letter name too); "Cl" + "rae" needs the transposition to count as one edit: a
+  // 5-letter name allows a single edit.
+  Checked c = checkText(R"(
+action A(r: arm, x: block) {
+  pre: Hodling(r, x), Claer(x);
+  add: Hodling(r, x);
+}
+)");
+  INFO(c.dump());
+  REQUIRE(c.codes() == std::vector<std::string>{"E032", "E032"});
+  CHECK(c.diagnostics.diagnostics()[0].hint == "did you mean 'Holding'?");
+  CHECK(c.diagnostics.diagnostics()[0].notes.size() == 1);  // "also used here": one diagnostic per name
+  CHECK(c.diagnostics.diagnostics()[1].hint == "did you mean 'Clear'?");
+}
+
 TEST_CASE("a predicate name of another kind says what it is") {
   Checked c = checkText("action A(r: arm) { pre: grasped(r, r); }\n");
   REQUIRE(c.codes() == std::vector<std::string>{"E032"});
