@@ -29,6 +29,7 @@ bool parseSearchMode(const std::string& text, SearchMode& mode) {
 
 std::vector<FactId> SearchResult::facts(std::uint32_t node) const {
   std::vector<FactId> out;
+  out.reserve(bits::count(condition(node), words));
   bits::forEach(condition(node), words, [&](FactId f) { out.push_back(f); });
   return out;
 }

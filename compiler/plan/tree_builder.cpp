@@ -152,12 +152,15 @@ class TreeBuilder {
   void factor(const std::vector<LeafBranch>& run, std::vector<model::BtNode>& out) const {
     std::size_t i = 0;
     while (i < run.size()) {
-      std::vector<FactId> shared = run[i].facts;
+      // The facts run[i..j) share; not copied from run[i] until a second branch shares some.
+      std::vector<FactId> shared;
       std::size_t j = i + 1;
       if (options_.factor_conditions) {
         for (; j < run.size(); ++j) {
+          const std::vector<FactId>& so_far = j == i + 1 ? run[i].facts : shared;
           std::vector<FactId> next;
-          std::set_intersection(shared.begin(), shared.end(), run[j].facts.begin(),
+          next.reserve(so_far.size());
+          std::set_intersection(so_far.begin(), so_far.end(), run[j].facts.begin(),
                                 run[j].facts.end(), std::back_inserter(next));
           if (next.empty()) break;
           shared = std::move(next);
@@ -172,6 +175,7 @@ class TreeBuilder {
       std::vector<LeafBranch> rest;
       for (std::size_t k = i; k < j; ++k) {
         LeafBranch b{{}, run[k].action};
+        b.facts.reserve(run[k].facts.size());
         std::set_difference(run[k].facts.begin(), run[k].facts.end(), shared.begin(),
                             shared.end(), std::back_inserter(b.facts));
         rest.push_back(std::move(b));
