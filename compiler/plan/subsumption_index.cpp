@@ -8,11 +8,16 @@ namespace btgc::plan {
 
 namespace {
 
+// (Costs beyond the float range saturate: converting them would be undefined.)
 float roundedDown(double x) {
+  if (x >= std::numeric_limits<float>::max()) return std::numeric_limits<float>::max();
+  if (x < -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::infinity();
   auto f = static_cast<float>(x);
   return f > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
 }
 float roundedUp(double x) {
+  if (x > std::numeric_limits<float>::max()) return std::numeric_limits<float>::infinity();
+  if (x <= -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::max();
   auto f = static_cast<float>(x);
   return f < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
