@@ -38,14 +38,14 @@ target_link_libraries(btgc_parse_grammar PUBLIC antlr4_shared)
 
 add_library(btgc_parse STATIC
     parse.cpp lex.cpp build_ast.cpp syntax_error.cpp   # these include ANTLR
-    utf8.cpp comments.cpp)
+    utf8.cpp comments.cpp parse_cache.cpp moved_copy.cpp)
 target_link_libraries(btgc_parse
     PUBLIC btgc_ast btgc_diagnostics btgc_base
     PRIVATE btgc_parse_grammar)
 
 add_executable(btgc_parse_test
     parse_test.cpp lex_test.cpp build_ast_test.cpp syntax_error_test.cpp
-    utf8_test.cpp comments_test.cpp)
+    utf8_test.cpp comments_test.cpp parse_cache_test.cpp)
 target_link_libraries(btgc_parse_test PRIVATE btgc_parse doctest::doctest)
 target_compile_definitions(btgc_parse_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 doctest_discover_tests(btgc_parse_test)

@@ -83,16 +83,26 @@ const char* strayCharacterHint(std::uint32_t cp) {
   }
 }
 
+// One code unit per byte (see ByteInputStream).
+std::u32string codeUnits(const std::string& text) {
+  std::u32string units(text.size(), U' ');
+  for (std::size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
+  // A leading byte-order mark is an editor artefact, not a character of the program.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) units[0] = units[1] = units[2] = U' ';
+  return units;
+}
+
+// How far past its end the lexer may look to end a token (`1.5e+` is read to end `1.5e`; two
+// bytes), with room to spare: a token that ends this far before a change is not affected by it.
+constexpr std::uint32_t kLexerLookahead = 8;
+
 }  // namespace
 
 LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics) {
   const std::string& text = source.text();
   LexedFile out;
 
-  std::u32string units(text.size(), U' ');
-  for (std::size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
-  // A leading byte-order mark is an editor artefact, not a character of the program.
-  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) units[0] = units[1] = units[2] = U' ';
+  std::u32string units = codeUnits(text);
 
   std::vector<std::uint32_t> invalid = invalidUtf8Bytes(text);
   CappedReporter invalid_bytes(diagnostics, DiagnosticKind::InvalidUtf8, "invalid bytes");
@@ -173,6 +183,84 @@ LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics
     if (d != nullptr) d->hint = strayCharacterHint(decodeCodePoint(text, s.begin, s.end - s.begin));
   }
   return out;
+}
+
+std::optional<LexedFile> Relex(const SourceFile& source, FileId file, const std::string& old_text,
+                               const LexedFile& old) {
+  const std::string& text = source.text();
+  if (!old.error_offsets.empty() || !invalidUtf8Bytes(text).empty()) return std::nullopt;
+
+  // The change: old [prefix, old_text.size() - suffix) became new [prefix, text.size() - suffix).
+  const std::size_t common = std::min(text.size(), old_text.size());
+  std::size_t prefix = 0;
+  while (prefix < common && text[prefix] == old_text[prefix]) ++prefix;
+  std::size_t suffix = 0;
+  while (suffix < common - prefix &&
+         text[text.size() - 1 - suffix] == old_text[old_text.size() - 1 - suffix])
+    ++suffix;
+  const std::int64_t delta = static_cast<std::int64_t>(text.size()) - static_cast<std::int64_t>(old_text.size());
+  const std::uint64_t change_end = text.size() - suffix;  // in the new text
+
+  // Lexing restarts where an old token or comment ends well before the change: the lexer starts
+  // a token there in the new text too, and everything before it is as it was.
+  const std::uint32_t limit = prefix > kLexerLookahead ? static_cast<std::uint32_t>(prefix) - kLexerLookahead : 0;
+  auto tokens_before = std::partition_point(old.tokens.begin(), old.tokens.end(),
+                                            [&](const Token& t) { return t.end <= limit; });
+  auto comments_before = std::partition_point(old.comments.begin(), old.comments.end(),
+                                              [&](const ast::Comment& c) { return c.span.end <= limit; });
+  std::uint32_t restart = 0;
+  if (tokens_before != old.tokens.begin()) restart = std::prev(tokens_before)->end;
+  if (comments_before != old.comments.begin())
+    restart = std::max(restart, std::prev(comments_before)->span.end);
+
+  LexedFile out;
+  out.tokens.reserve(old.tokens.size() + 16);
+  out.tokens.assign(old.tokens.begin(), tokens_before);
+  out.comments.reserve(old.comments.size() + 4);
+  for (auto c = old.comments.begin(); c != comments_before; ++c)
+    out.comments.push_back({c->text, Span{file, c->span.begin, c->span.end}});
+
+  ByteInputStream input(codeUnits(text));
+  input.seek(restart);
+  BtgLexer lexer(&input);
+  lexer.removeErrorListeners();
+  for (;;) {
+    std::unique_ptr<antlr4::Token> t = lexer.nextToken();
+    const std::size_t type = t->getType();
+    if (type == antlr4::Token::EOF) return out;
+    const Token token{static_cast<std::uint32_t>(type), static_cast<std::uint32_t>(t->getStartIndex()),
+                      static_cast<std::uint32_t>(t->getStopIndex() + 1)};
+    if (token.begin >= change_end) {
+      // Past the change, where an old token or comment began: the lexer, which has no state
+      // between tokens, reads the same bytes from here as before, so the rest is the old rest.
+      const std::uint32_t old_begin = static_cast<std::uint32_t>(token.begin - delta);
+      auto rest_tokens = std::partition_point(old.tokens.begin(), old.tokens.end(),
+                                              [&](const Token& o) { return o.begin < old_begin; });
+      auto rest_comments = std::partition_point(old.comments.begin(), old.comments.end(),
+                                                [&](const ast::Comment& c) { return c.span.begin < old_begin; });
+      if ((rest_tokens != old.tokens.end() && rest_tokens->begin == old_begin) ||
+          (rest_comments != old.comments.end() && rest_comments->span.begin == old_begin)) {
+        auto moved = [&](std::uint32_t offset) { return static_cast<std::uint32_t>(offset + delta); };
+        for (auto o = rest_tokens; o != old.tokens.end(); ++o)
+          out.tokens.push_back(Token{o->type, moved(o->begin), moved(o->end), o->unterminated});
+        for (auto c = rest_comments; c != old.comments.end(); ++c)
+          out.comments.push_back({c->text, Span{file, moved(c->span.begin), moved(c->span.end)}});
+        return out;
+      }
+    }
+    switch (type) {
+      case BtgLexer::LINE_COMMENT:
+      case BtgLexer::BLOCK_COMMENT:
+        out.comments.push_back({text.substr(token.begin, token.end - token.begin), Span{file, token.begin, token.end}});
+        break;
+      case BtgLexer::UNTERMINATED_COMMENT:
+      case BtgLexer::UNTERMINATED_STRING:
+      case BtgLexer::ERROR_CHAR:
+        return std::nullopt;  // Lex() reports it, with the file's other lexical errors
+      default:
+        out.tokens.push_back(token);
+    }
+  }
 }
 
 }  // namespace btgc::parse

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "compiler/ast/ast.h"
@@ -33,5 +35,12 @@ struct LexedFile {
 inline constexpr std::size_t kLexicalReportsPerKind = 5;
 
 LexedFile Lex(const SourceFile& source, FileId file, DiagnosticSink& diagnostics);
+
+// Lexes `source` again after an edit of `old_text`, whose lexing `old` had no lexical errors: only
+// the bytes around the change go through the lexer; the tokens and comments before and after them
+// are the old ones, moved. The result equals Lex()'s. Returns nullopt, and reports nothing, when
+// the new text has a lexical error (Lex() then reports it) or `old` had one.
+std::optional<LexedFile> Relex(const SourceFile& source, FileId file, const std::string& old_text,
+                               const LexedFile& old);
 
 }  // namespace btgc::parse

@@ -9,6 +9,7 @@
 #include "compiler/parse/build_ast.h"
 #include "compiler/parse/comments.h"
 #include "compiler/parse/lex.h"
+#include "compiler/parse/parse_memory.h"
 #include "compiler/parse/syntax_error.h"
 
 namespace btgc {
@@ -239,7 +240,9 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
     return out;
   }
 
-  parse::LexedFile lexed = parse::Lex(source, file, diagnostics);
+  parse::ParseMemory* memory = options.cache ? &options.cache->memory() : nullptr;
+  parse::LexedFile lexed = memory ? memory->lex(source, file, diagnostics)
+                                  : parse::Lex(source, file, diagnostics);
   out.comments = std::move(lexed.comments);
   for (const ast::Comment& c : out.comments)
     if (auto s = parse::suppressionIn(c)) out.suppressions.push_back(std::move(*s));
@@ -247,7 +250,7 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
   const std::vector<Token>& tokens = lexed.tokens;
   const std::size_t nesting_limit = std::min(options.max_nesting, kHardNestingLimit);
   std::size_t syntax_errors = 0;
-  DeclarationParser parser(text, tokens, file);
+  std::optional<DeclarationParser> parser;  // made for the first declaration not reused
   const std::vector<TokenRange> declarations = splitDeclarations(tokens);
   out.decls.reserve(declarations.size());
   for (TokenRange range : declarations) {
@@ -274,15 +277,33 @@ ast::File Parse(const SourceMap& sources, FileId file, const ParseOptions& optio
       ++syntax_errors;
       continue;
     }
+    std::optional<parse::DeclarationText> seen;
+    if (memory) {
+      seen.emplace(memory->declaration(text, tokens, range.begin, range.end));
+      if (std::optional<ast::TopLevel> decl = memory->reuse(*seen, file)) {
+        out.decls.push_back(std::move(*decl));
+        continue;
+      }
+    }
+    if (!parser) parser.emplace(text, tokens, file);
     std::optional<parse::SyntaxErrorReport> error;
-    if (BtgParser::ChunkContext* tree = parser.parse(range, error)) {
+    if (BtgParser::ChunkContext* tree = parser->parse(range, error)) {
+      const std::size_t diagnostics_before = diagnostics.diagnostics().size();
+      const std::size_t decls_before = out.decls.size(), imports_before = out.imports.size();
+      const bool had_domain = out.domain.has_value();
       parse::addDeclaration(tree, text, out, diagnostics);
+      // Remembered: a declaration that parsed without a word (domain and imports are cheap and
+      // depend on what came before them: a second domain is an error).
+      if (memory && diagnostics.diagnostics().size() == diagnostics_before &&
+          out.decls.size() == decls_before + 1 && out.imports.size() == imports_before &&
+          out.domain.has_value() == had_domain)
+        memory->remember(*seen, out.decls.back());
       continue;
     }
     // A stray character or an unterminated string in or just before the declaration was
     // reported already and is the likely cause: one error is enough.
     const std::uint32_t begin = range.begin == 0 ? 0 : tokens[range.begin - 1].end;
-    if (hasLexicalError(lexed.error_offsets, begin, parser.endOffset(range))) continue;
+    if (hasLexicalError(lexed.error_offsets, begin, parser->endOffset(range))) continue;
     ++syntax_errors;
     Diagnostic& d = diagnostics.report(DiagnosticKind::SyntaxError, error->span, {error->message});
     d.hint = error->hint;
