@@ -39,11 +39,19 @@ std::string readFile(const fs::path& path) {
 Output runTest(const GoldenFile& test, const fs::path& path) {
   const fs::path dir = path.parent_path();
   if (::chdir(dir.c_str()) != 0) return {-1, {}, {"cannot enter " + dir.string()}};
+  // %o: a fresh scratch folder outside the source tree for commands that write files (it shows
+  // as OUT in the output), so a test never leaves .btg files where the test glob finds them.
+  const fs::path scratch = fs::temp_directory_path() /
+                           ("btgc-golden-" + std::to_string(::getpid()) + "-" + path.stem().string());
+  std::error_code ignored;
+  fs::remove_all(scratch, ignored);
   std::vector<std::string> args;
   for (const std::string& arg : test.args) {
     std::string expanded = arg;
     for (auto at = expanded.find("%s"); at != std::string::npos; at = expanded.find("%s"))
       expanded.replace(at, 2, path.filename().string());
+    for (auto at = expanded.find("%o"); at != std::string::npos; at = expanded.find("%o"))
+      expanded.replace(at, 2, scratch.string());
     args.push_back(expanded);
   }
   driver::DriverEnvironment environment;  // nothing from the machine: no $BTGC_STDLIB, no tty
@@ -59,8 +67,9 @@ Output runTest(const GoldenFile& test, const fs::path& path) {
     err << "internal error: uncaught exception: " << e.what() << "\n";
     code = static_cast<int>(driver::ExitCode::InternalError);
   }
+  fs::remove_all(scratch, ignored);
   const std::vector<std::pair<std::string, std::string>> paths{
-      {dir.string() + "/", ""}, {std::string(BTGC_SOURCE_ROOT) + "/", ""}};
+      {scratch.string(), "OUT"}, {dir.string() + "/", ""}, {std::string(BTGC_SOURCE_ROOT) + "/", ""}};
   return {code, splitLines(normalizeOutput(out.str(), paths)),
           splitLines(normalizeOutput(err.str(), paths))};
 }
