@@ -10,31 +10,13 @@
 #include <sstream>
 
 #include "compiler/driver/driver.h"
+#include "compiler/driver/driver_test_harness.h"
 
 namespace btgc::driver {
 namespace {
 
-struct GroundHarness {
-  RealFileSystem real;
-  OverlayFileSystem fs{&real};
-  DriverEnvironment environment;
-  std::string out, err;
-  GroundHarness() { environment.stdlib_override = std::string(BTGC_SOURCE_ROOT) + "/stdlib"; }
-  int run(std::vector<std::string> args) {
-    std::ostringstream o, e;
-    const int code = Run(args, fs, o, e, environment);
-    out = o.str();
-    err = e.str();
-    return code;
-  }
-};
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::DriverHarness;
+using testing::readText;
 
 const char* kTower = R"(domain tower;
 import "std/manipulation.btg";
@@ -70,7 +52,7 @@ int trialsOf(const std::string& report) {
 }
 
 TEST_CASE("btgc ground writes a grounded .btg that checks and grounds again with no trial") {
-  GroundHarness h;
+  DriverHarness h;
   const std::string dir = "ground_command_test_out";
   std::filesystem::remove_all(dir);
   const std::string input = std::string(BTGC_SOURCE_ROOT) + "/tests/ground_command_test_tower.btg";
@@ -104,7 +86,7 @@ TEST_CASE("btgc ground writes a grounded .btg that checks and grounds again with
 }
 
 TEST_CASE("the cache: a re-run redoes nothing, an edited policy redoes exactly its actions") {
-  GroundHarness h;
+  DriverHarness h;
   const std::string dir = "ground_command_test_cache";
   std::filesystem::remove_all(dir);
   const std::string input = std::string(BTGC_SOURCE_ROOT) + "/tests/ground_command_test_cache.btg";

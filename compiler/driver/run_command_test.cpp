@@ -9,36 +9,18 @@
 #include <sstream>
 
 #include "compiler/driver/driver.h"
+#include "compiler/driver/driver_test_harness.h"
 
 namespace btgc::driver {
 namespace {
 
-struct RunHarness {
-  RealFileSystem real;
-  OverlayFileSystem fs{&real};
-  DriverEnvironment environment;
-  std::string out, err;
-  RunHarness() { environment.stdlib_override = std::string(BTGC_SOURCE_ROOT) + "/stdlib"; }
-  int run(std::vector<std::string> args) {
-    std::ostringstream o, e;
-    const int code = Run(args, fs, o, e, environment);
-    out = o.str();
-    err = e.str();
-    return code;
-  }
-};
+using testing::DriverHarness;
+using testing::readText;
 
 const std::string kBlocks = std::string(BTGC_SOURCE_ROOT) + "/examples/blocks.btg";
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_CASE("btgc run plans Blocks' easy goal, executes it in simulation and records a trace") {
-  RunHarness h;
+  DriverHarness h;
   const std::string trace = "run_command_test_trace.jsonl";
   std::remove(trace.c_str());
   CHECK(h.run({"run", kBlocks, "--task", "easy", "--record", trace}) == 0);
@@ -59,7 +41,7 @@ TEST_CASE("btgc run plans Blocks' easy goal, executes it in simulation and recor
 }
 
 TEST_CASE("btgc run executes a tree that btgc plan wrote as BT.CPP XML") {
-  RunHarness h;
+  DriverHarness h;
   const std::string xml = "run_command_test_easy.xml";
   REQUIRE(h.run({"plan", kBlocks, "--task", "easy", "--format", "xml", "-o", xml}) == 0);
   CHECK(h.run({"run", kBlocks, "--task", "easy", "--tree", xml}) == 0);
@@ -69,7 +51,7 @@ TEST_CASE("btgc run executes a tree that btgc plan wrote as BT.CPP XML") {
 }
 
 TEST_CASE("a scene that contradicts init is set up to match it before the run") {
-  RunHarness h;
+  DriverHarness h;
   // Block a starts on top of b, while init says On(a, table) and Clear(b).
   std::string text = readText(kBlocks);
   const std::string from = "at (0.45, -0.15, 0.02) mass 0.1kg color red";
@@ -86,7 +68,7 @@ TEST_CASE("a scene that contradicts init is set up to match it before the run") 
 }
 
 TEST_CASE("btgc run stops at the time limit with exit code 4") {
-  RunHarness h;
+  DriverHarness h;
   CHECK(h.run({"run", kBlocks, "--task", "easy", "--max-time", "2"}) == 4);
   CHECK(h.out.find("FAILURE after 2.00 s of simulated time") != std::string::npos);
   CHECK(h.out.find("the time limit of 2 s passed; goal not reached: On(a, b)") !=
@@ -94,7 +76,7 @@ TEST_CASE("btgc run stops at the time limit with exit code 4") {
 }
 
 TEST_CASE("btgc run rejects a bad time limit and an unknown task as usage errors") {
-  RunHarness h;
+  DriverHarness h;
   CHECK(h.run({"run", kBlocks, "--task", "easy", "--max-time", "0"}) == 2);
   CHECK(h.run({"run", kBlocks, "--task", "impossible"}) == 2);
   CHECK(h.err.find("no task 'impossible'; the tasks are Blocks.easy, Blocks.medium, Blocks.hard") !=
@@ -102,7 +84,7 @@ TEST_CASE("btgc run rejects a bad time limit and an unknown task as usage errors
 }
 
 TEST_CASE("btgc run --system executes a grounded system: its .btg, trees and chosen policies") {
-  RunHarness h;
+  DriverHarness h;
   const std::string dir = "run_command_test_system";
   const std::string holes = std::string(BTGC_SOURCE_ROOT) + "/examples/blocks_holes.btg";
   // Grounded in the symbolic tabletop to keep the test fast (runtime/trial grounds Blocks in
