@@ -9,6 +9,7 @@
 #include "compiler/base/file_system.h"
 #include "compiler/diagnostics/diagnostics.h"
 #include "compiler/model/domain.h"
+#include "compiler/parse/parse_cache.h"
 
 namespace btgc {
 
@@ -17,6 +18,8 @@ struct CheckOptions {
   // the stdlib/ folder is one of them.
   std::vector<std::string> import_paths;
   std::size_t max_file_bytes = 64u << 20;
+  ParseCache* parse_cache = nullptr;  // optional, the caller's (the language server's): Parse() reuses
+                                      // what did not change since the last check (parse_cache.h)
 };
 
 struct CheckResult {

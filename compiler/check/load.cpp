@@ -60,7 +60,9 @@ class Loader {
     FileId id = sources_.add(path, std::move(text));
     std::size_t index = result_.files.size();
     loaded_[path] = index;
-    result_.files.push_back(Parse(sources_, id, ParseOptions{}, diags_));
+    ParseOptions parse_options;
+    parse_options.cache = options_.parse_cache;
+    result_.files.push_back(Parse(sources_, id, parse_options, diags_));
     stack_.push_back({path, shown});
     // Copied: loading an import appends to result_.files, which may move this file's AST.
     std::vector<ast::ImportDecl> imports = result_.files[index].imports;
