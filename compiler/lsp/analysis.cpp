@@ -12,12 +12,16 @@ std::string Analysis::textOf(Span span) const {
 }
 
 std::unique_ptr<Analysis> Analyze(const std::string& path, std::int64_t version,
-                                  const FileSystem& fs, const CheckOptions& options) {
+                                  const FileSystem& fs, const CheckOptions& options,
+                                  ParseCache* cache) {
   auto analysis = std::make_unique<Analysis>();
   analysis->path = path;
   analysis->version = version;
   DiagnosticSink diagnostics;
-  CheckResult result = Check(path, fs, analysis->sources, options, diagnostics);
+  CheckOptions check = options;
+  check.parse_cache = cache;
+  CheckResult result = Check(path, fs, analysis->sources, check, diagnostics);
+  if (cache) cache->dropUnused();
   if (result.domain) {
     LintOptions lint;
     lint.sources = &analysis->sources;

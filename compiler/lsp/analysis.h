@@ -29,7 +29,11 @@ struct Analysis {
   std::string textOf(Span span) const;  // the source text of a span ("" when invalid)
 };
 
+// `cache` (optional, one per open document) keeps what parsing the document and its imports
+// learned, so that the next analysis parses only the declarations an edit changed; it ends up
+// holding only what this analysis used. The result is the same with or without it.
 std::unique_ptr<Analysis> Analyze(const std::string& path, std::int64_t version,
-                                  const FileSystem& fs, const CheckOptions& options);
+                                  const FileSystem& fs, const CheckOptions& options,
+                                  ParseCache* cache = nullptr);
 
 }  // namespace btgc::lsp

@@ -214,6 +214,7 @@ class Session::Impl {
       overlay_.erase(it->second.path);
       documents_.erase(it);
       analyses_.erase(uri);
+      parse_caches_.erase(uri);
       dirty_.erase(uri);
       unpublished_.erase(uri);
       out_.push_back(notification("textDocument/publishDiagnostics", {{"uri", uri}, {"diagnostics", json::array()}}));
@@ -243,7 +244,9 @@ class Session::Impl {
 
   void analyse(const std::string& uri) {
     const Document& document = documents_.at(uri);
-    analyses_[uri] = Analyze(document.path, document.version, overlay_, options_.check);
+    std::unique_ptr<ParseCache>& cache = parse_caches_[uri];
+    if (!cache) cache = std::make_unique<ParseCache>();
+    analyses_[uri] = Analyze(document.path, document.version, overlay_, options_.check, cache.get());
     dirty_.erase(uri);
     unpublished_.insert(uri);
   }
@@ -294,6 +297,7 @@ class Session::Impl {
   OverlayFileSystem overlay_;
   std::map<std::string, Document> documents_;
   std::map<std::string, std::unique_ptr<Analysis>> analyses_;
+  std::map<std::string, std::unique_ptr<ParseCache>> parse_caches_;  // per document: see Analyze()
   std::set<std::string> dirty_;        // changed since their last analysis
   std::set<std::string> unpublished_;  // analysed; diagnostics not sent yet
   bool initialized_ = false, shutdown_ = false, exited_ = false;
