@@ -163,29 +163,42 @@ async function main() {
     { textDocument: { uri: bigUri, languageId: 'btg', version: bigVersion, text: big } });
   await diagnosticsOf(bigUri, bigVersion, 30000);
   // Alternately into an error (P0 -> Q0: E032, so lint does not run) and back (the whole front
-  // end: parse, check and lint).
+  // end: parse, check and lint); then a space typed and deleted again in the first action, which
+  // moves every declaration after it (the model stays clean, so lint runs). 20 edits of each.
   const pre = positionOf(big, '  pre: HandEmpty(r), P0(x, s)');
   const name = { start: { line: pre.line, character: 21 }, end: { line: pre.line, character: 22 } };
-  const latencies = { error: [], clean: [] };
-  for (let i = 0; i < 10; ++i) {
-    const breaking = i % 2 === 0;
+  const gap = { line: pre.line, character: 20 };  // before P0
+  const latencies = { error: [], clean: [], moving: [] };
+  async function timed(kind, change, wantsError) {
     const sent = process.hrtime.bigint();
-    await connection.sendNotification(lsp.DidChangeTextDocumentNotification.type, {
-      textDocument: { uri: bigUri, version: ++bigVersion },
-      contentChanges: [{ range: name, text: breaking ? 'Q' : 'P' }],
-    });
+    await connection.sendNotification(lsp.DidChangeTextDocumentNotification.type,
+      { textDocument: { uri: bigUri, version: ++bigVersion }, contentChanges: [change] });
     const got = await diagnosticsOf(bigUri, bigVersion, 30000);
-    assert.strictEqual(got.params.diagnostics.some((d) => d.code === 'E032'), breaking);
-    latencies[breaking ? 'error' : 'clean'].push(Number(got.at - sent) / 1e6);
+    assert.strictEqual(got.params.diagnostics.some((d) => d.code === 'E032'), wantsError);
+    latencies[kind].push(Number(got.at - sent) / 1e6);
+  }
+  const edits = 20;
+  for (let i = 0; i < edits; ++i) {
+    await timed('error', { range: name, text: 'Q' }, true);
+    await timed('clean', { range: name, text: 'P' }, false);
+  }
+  for (let i = 0; i < edits; ++i) {
+    const inserted = i % 2 === 0;
+    await timed('moving', inserted ? { range: { start: gap, end: gap }, text: ' ' }
+                                    : { range: { start: gap, end: { line: gap.line, character: gap.character + 1 } }, text: '' },
+                false);
   }
   const lines = big.split('\n').length;
-  for (const [kind, what] of [['error', 'into an error (parse + check)'], ['clean', 'back to a clean model (parse + check + lint)']]) {
+  for (const [kind, what] of [['error', 'into an error (parse + check)'],
+                              ['clean', 'back to a clean model (parse + check + lint)'],
+                              ['moving', 'that moves every later declaration (parse + check + lint)']]) {
     const ms = latencies[kind].sort((x, y) => x - y);
+    const median = (ms[(ms.length - 1) >> 1] + ms[ms.length >> 1]) / 2;
     console.log(`diagnostics of a ${lines}-line domain after an edit ${what}: median ` +
-                `${ms[2].toFixed(1)} ms, min ${ms[0].toFixed(1)} ms, max ${ms[4].toFixed(1)} ms ` +
-                '(30 ms of it is the debounce)');
+                `${median.toFixed(1)} ms, min ${ms[0].toFixed(1)} ms, max ${ms[ms.length - 1].toFixed(1)} ms ` +
+                `over ${ms.length} edits (30 ms of it is the debounce)`);
     // A loose bound: the machine running CI may be loaded; the numbers above are the measurement.
-    assert(ms[2] < 2000, `diagnostics took ${ms[2]} ms`);
+    assert(median < 2000, `diagnostics took ${median} ms`);
   }
 
   // ---- shutdown and exit
