@@ -209,6 +209,7 @@ std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex 
     const Eigen::Vector3d hand = middle - u * std::abs(centre_in_tcp.x());
     steps->push_back(reachPose(from, hand, R));
     steps->push_back(makeOpen(to));
+    w.releaseWhenTaken(from);  // the grip moves to `to` in one instant
     return true;
   });
   // 2. `to` hovers above x's end towards it, then 3. descends onto it and 4. closes.
@@ -227,7 +228,7 @@ std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex 
     steps->push_back(makeClose(to));
     return true;
   });
-  // 5. `from` lets go (only once `to` really holds x), 6. backs off upwards.
+  // 5. `from`, which let go of x when `to` gripped it, opens its fingers and 6. backs off.
   stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
     if (!holds(w, to, x, reason)) return false;
     steps->push_back(makeOpen(from));

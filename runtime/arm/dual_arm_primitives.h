@@ -12,7 +12,8 @@
 namespace btgc::arm {
 
 // `from` (holding x) presents x in the middle between the two arms with x's free end towards
-// `to`; `to` grips that end from above; `from` lets go and backs off.
+// `to`; `to` grips that end from above and `from` lets go in the same instant (World::
+// releaseWhenTaken: no moment in which both hold it); `from` opens and backs off.
 std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex to,
                                             sim::BodyIndex x);
 // Both arms grip x near its two ends (along its longest horizontal axis), then lift together.

@@ -58,7 +58,7 @@ TEST_CASE("a handover: the second hand grips the bar where it is, the first lets
   s.move({s.bb}, 0.42, 0.25, 0.8);
   s.grip(s.bb, true);
   CHECK(s.w->heldObject(s.bb) == s.item);
-  CHECK(s.w->heldObject(s.a) == s.item);
+  CHECK(s.w->heldObject(s.a) == s.item);  // two hands on the bar
   s.grip(s.a, false);
   CHECK_FALSE(s.w->heldObject(s.a));
   REQUIRE(s.w->heldObject(s.bb) == s.item);
@@ -72,6 +72,31 @@ TEST_CASE("a handover: the second hand grips the bar where it is, the first lets
   CHECK(s.w->pose(s.item).translation().z() == doctest::Approx(0.35).epsilon(0.02));
   s.grip(s.bb, false);
   CHECK_FALSE(s.w->heldObject(s.bb));
+}
+
+TEST_CASE("a hand marked to release when taken lets go the instant the other hand grips") {
+  for (bool mirrored : {false, true}) {
+  CAPTURE(mirrored);
+  TwoArms s;
+  if (mirrored) std::swap(s.a, s.bb);
+  s.item = s.b.box("bar", model::BodyRole::Object, {0.24, 0.04, 0.04}, {0.5, 0, 0.25}, 0.2);
+  s.b.keypoint(s.item, "grasp", {-0.08, 0, 0});
+  s.build();
+  s.w->setJointPositions(s.a, testing::handDownAt(0.42, 0.25));
+  s.w->setJointPositions(s.bb, testing::handDownAt(0.42, 0.30));
+  s.w->placeInHand(s.a, s.item);
+  s.w->releaseWhenTaken(s.a);
+  s.move({s.bb}, 0.42, 0.25, 0.8);
+  s.w->setGripperCommand(s.bb, 0);
+  bool both = false;
+  for (int i = 0; i < 60 && !s.w->heldObject(s.bb); ++i) {
+    s.w->advance(0.01);
+    both = both || (s.w->heldObject(s.a) && s.w->heldObject(s.bb));
+  }
+  CHECK(s.w->heldObject(s.bb) == s.item);
+  CHECK_FALSE(s.w->heldObject(s.a));
+  CHECK_FALSE(both);
+  }
 }
 
 // A 10 kg crate, 40 cm long, on the table between the arms (1.2 m apart); each grips it 15 cm

@@ -14,6 +14,7 @@ constexpr double kGapHalfDepth = 0.02;   // |x|
 constexpr double kGapZMin = -0.045, kGapZMax = 0.015;
 constexpr double kTouchTolerance = 1e-3;     // fingers within 1 mm of the object's faces
 constexpr double kReleaseMargin = 1e-3;      // opening beyond the held width that releases
+constexpr double kClosingStep = 1e-4;        // m per check (10 ms) that counts as closing
 constexpr double kMaxSnapAngle = 25 * 3.14159265358979323846 / 180;  // refuse a grasp that would twist more
 
 double angleBetween(const SimTK::Rotation& a, const SimTK::Rotation& b) {
@@ -92,6 +93,7 @@ void World::Impl::unweldInState(SimTK::State& state, std::size_t r) {
   if (control.elastic_grip) control.elastic_grip.reset();
   else matter.getConstraint(welds[control.held_weld].constraint).disable(state);
   control.held.reset();
+  control.release_when_taken = false;
 }
 
 int World::Impl::holderCount(BodyIndex object) const {
@@ -155,7 +157,9 @@ void World::Impl::updateGrasps() {
     // its width at the previous check and is at most its width now.
     const double before = control.width_at_last_check;
     control.width_at_last_check = width;
-    if (width >= before) continue;  // not closing
+    // Not closing: fingers held still jitter by micrometres, which must not count (a hand that
+    // has just handed an object over would grip it again).
+    if (width >= before - kClosingStep) continue;
     const SimTK::Transform& X_GT = matter.getMobilizedBody(robot.tcp_mobod).getBodyTransform(s);
     for (const auto& [index, o] : objects) {
       const bool taken = holderCount(index) > 0;
@@ -183,8 +187,21 @@ void World::Impl::updateGrasps() {
         }
         continue;  // refused: it would twist too far
       }
-      // Held already, or gripped off-centre: held where it is in the hand, elastically.
+      // Held already, or gripped off-centre: held where it is in the hand, elastically. A hand
+      // that is handing the object over lets go in the same instant.
       gripElastically(r, index, object_width);
+      for (std::size_t other = 0; other < robots.size(); ++other)
+        if (other != r && robots[other].control.held == index &&
+            robots[other].control.release_when_taken) {
+          // Its fingers stay where they were (they do not close on through the object and
+          // grip it again) until it is told to open.
+          RobotControl& giver = robots[other].control;
+          giver.gripper_command = giver.held_width;
+          giver.width_at_last_check = 0;
+          SimTK::State copy = state();
+          unweldInState(copy, other);
+          reinitialize(copy);
+        }
       break;
     }
     if (!control.held) gripHandle(r, before, width);

@@ -205,6 +205,11 @@ std::optional<BodyIndex> World::heldObject(BodyIndex robot) const {
   return impl_->robot(robot).control.held;
 }
 
+void World::releaseWhenTaken(BodyIndex robot) {
+  RobotControl& control = impl_->robot(robot).control;
+  control.release_when_taken = control.held.has_value();
+}
+
 // ---------- objects
 
 Eigen::Isometry3d World::pose(BodyIndex body) const {

@@ -144,6 +144,9 @@ class World {
   double gripperWidth(BodyIndex robot) const;             // measured
   double gripperMaxWidth(BodyIndex robot) const;
   std::optional<BodyIndex> heldObject(BodyIndex robot) const;
+  // Marks the robot's held object to be let go in the instant another hand grips it (a
+  // handover: the grip moves from one hand to the other with no moment in which both hold it).
+  void releaseWhenTaken(BodyIndex robot);
 
   // ---- objects (free bodies); pose() also answers for fixtures, robots (base) and regions
   Eigen::Isometry3d pose(BodyIndex body) const;

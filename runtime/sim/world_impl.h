@@ -55,6 +55,8 @@ struct RobotControl {
   // Set when `held` is held by an elastic grip (a second hand on a held object, or a hand away
   // from the object's grasp point): the object's frame in the TCP frame, kept by GripForce.
   std::optional<SimTK::Transform> elastic_grip;
+  // Let go of `held` in the instant another hand grips it (a handover: no moment with two).
+  bool release_when_taken = false;
 };
 
 struct RobotInstance {
