@@ -29,7 +29,7 @@ if(TARGET btgc_sim)
   # The end-to-end policy tests read the std templates and scenes through the checker.
   if(TARGET btgc_check)
     list(APPEND arm_tests policy_runner_test.cpp fixture_primitives_test.cpp
-                          dual_arm_primitives_test.cpp pour_test.cpp)
+                          dual_arm_primitives_test.cpp pour_test.cpp policy_world.cpp)
     list(APPEND arm_test_libs btgc_check)
   endif()
 endif()

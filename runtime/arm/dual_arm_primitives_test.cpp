@@ -3,8 +3,7 @@
 // 0.45 m from their bases), which one arm alone cannot lift (its middle is 0.6 m out).
 #include <doctest/doctest.h>
 
-#include "compiler/check/check.h"
-#include "runtime/arm/policy_runner.h"
+#include "runtime/arm/policy_world.h"
 
 namespace btgc::arm {
 namespace {
@@ -32,41 +31,12 @@ scene facing {
 }
 )";
 
-struct Facing {
-  SourceMap sources;
-  DiagnosticSink diagnostics;
-  std::shared_ptr<const model::Domain> domain;
-  const model::Scene* scene = nullptr;
-  std::unique_ptr<sim::World> world;
-  sim::BodyIndex left = 0, right = 0, table = 0, board = 0, bar = 0, crate = 0;
-
-  Facing() {
-    RealFileSystem real;
-    OverlayFileSystem fs(&real);
-    fs.set("/virtual/two_arms.btg", kSource);
-    CheckOptions options;
-    options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
-    domain = Check("/virtual/two_arms.btg", fs, sources, options, diagnostics).domain;
-    for (const Diagnostic& d : diagnostics.diagnostics()) MESSAGE(d.message);
-    REQUIRE(domain);
-    scene = &domain->scenes.at(0);
-    sim::RobotModels robots = sim::loadSceneRobots(*scene, fs, sources, diagnostics);
-    world = sim::World::build(*domain, *scene, robots, diagnostics);
-    REQUIRE(world);
-    left = *world->findBody("left");
-    right = *world->findBody("right");
-    table = *world->findBody("table");
-    board = *world->findBody("board");
-    bar = *world->findBody("bar");
-    crate = *world->findBody("crate");
+struct Facing : testing::PolicyWorld {
+  sim::BodyIndex left, right, table, board, bar, crate;
+  Facing()
+      : PolicyWorld("two_arms.btg", kSource), left(body("left")), right(body("right")),
+        table(body("table")), board(body("board")), bar(body("bar")), crate(body("crate")) {
     world->settle(0.2);
-  }
-  PolicyReport run(const char* name, std::vector<sim::BodyIndex> objects) {
-    PolicyRunner runner(*domain, *scene, domain->policies.at(*domain->findPolicy(name)),
-                        PolicyBinding{std::move(objects), {}});
-    PolicyReport report = runner.runToCompletion(*world);
-    MESSAGE(describe(report));
-    return report;
   }
   double crateBottom() const { return world->pose(crate).translation().z() - 0.05; }
 };

@@ -3,9 +3,8 @@
 // (which a closed door physically prevents), pulling a drawer, pressing a switch.
 #include <doctest/doctest.h>
 
-#include "compiler/check/check.h"
-#include "runtime/arm/motion_primitives.h"
-#include "runtime/arm/policy_runner.h"
+#include "runtime/arm/arm_run_context.h"
+#include "runtime/arm/policy_world.h"
 
 namespace btgc::arm {
 namespace {
@@ -33,41 +32,11 @@ scene kitchen {
 }
 )";
 
-struct Kitchen {
-  SourceMap sources;
-  DiagnosticSink diagnostics;
-  std::shared_ptr<const model::Domain> domain;
-  const model::Scene* scene = nullptr;
-  std::unique_ptr<sim::World> world;
-  sim::BodyIndex panda = 0, cabinet = 0, chest = 0, lamp = 0, a = 0;
-
-  Kitchen() {
-    RealFileSystem real;
-    OverlayFileSystem fs(&real);
-    fs.set("/virtual/fixture_policies.btg", kSource);
-    CheckOptions options;
-    options.import_paths = {std::string(BTGC_SOURCE_ROOT) + "/stdlib"};
-    domain = Check("/virtual/fixture_policies.btg", fs, sources, options, diagnostics).domain;
-    for (const Diagnostic& d : diagnostics.diagnostics()) MESSAGE(d.message);
-    REQUIRE(domain);
-    scene = &domain->scenes.at(0);
-    sim::RobotModels robots = sim::loadSceneRobots(*scene, fs, sources, diagnostics);
-    world = sim::World::build(*domain, *scene, robots, diagnostics);
-    for (const Diagnostic& d : diagnostics.diagnostics()) MESSAGE(d.message);
-    REQUIRE(world);
-    panda = *world->findBody("panda");
-    cabinet = *world->findBody("cabinet");
-    chest = *world->findBody("chest");
-    lamp = *world->findBody("lamp");
-    a = *world->findBody("a");
-  }
-  PolicyReport run(const char* name, std::vector<sim::BodyIndex> objects) {
-    PolicyRunner runner(*domain, *scene, domain->policies.at(*domain->findPolicy(name)),
-                        PolicyBinding{std::move(objects), {}});
-    PolicyReport report = runner.runToCompletion(*world);
-    MESSAGE(describe(report));
-    return report;
-  }
+struct Kitchen : testing::PolicyWorld {
+  sim::BodyIndex panda, cabinet, chest, lamp, a;
+  Kitchen()
+      : PolicyWorld("fixture_policies.btg", kSource), panda(body("panda")),
+        cabinet(body("cabinet")), chest(body("chest")), lamp(body("lamp")), a(body("a")) {}
   double door() const { return world->articulation(cabinet)->position; }
   bool aInside() const {
     const sim::World::Interior inside = *world->interior(cabinet);
