@@ -51,10 +51,11 @@ bool collectAtoms(const model::BtNode& node, std::vector<model::BtNode>& atoms) 
 class Timeline final : public bt::TickObserver {
  public:
   Timeline(std::ostream& out, const sense::PredicateSensor& sensor, const sim::World& world,
-           std::vector<model::BtNode> atoms)
+           std::vector<model::BtNode> atoms, const sense::PhysicalOptions& physical)
       : out_(out),
         sensor_(sensor),
         world_(world),
+        physical_(physical),
         atoms_(std::move(atoms)),
         values_(atoms_.size(), -1) {}
 
@@ -107,8 +108,12 @@ class Timeline final : public bt::TickObserver {
   }
 
  private:
+  // The template the backend runs: the one chosen for the action (--system), else its first.
   std::string policyOf(const model::BtNode& action) const {
     const model::Domain& domain = sensor_.domain();
+    auto chosen = physical_.policies.find(action.id);
+    if (chosen != physical_.policies.end())
+      return " with " + domain.nameOf(domain.policies[chosen->second.policy].name);
     if (action.id >= domain.actions.size() || domain.actions[action.id].policies.empty()) return "";
     return " with " + domain.nameOf(domain.policies[domain.actions[action.id].policies[0]].name);
   }
@@ -116,6 +121,7 @@ class Timeline final : public bt::TickObserver {
   std::ostream& out_;
   const sense::PredicateSensor& sensor_;
   const sim::World& world_;
+  const sense::PhysicalOptions& physical_;
   std::vector<model::BtNode> atoms_;
   std::vector<int> values_;  // -1 unknown, 0 false, 1 true, 2 cannot be sensed
 };
@@ -319,7 +325,7 @@ int RunRun(const RunCommandOptions& given, DriverContext& context) {
     }
   }
   sense::PhysicalBackend backend(*world, sensor, physical);
-  Timeline timeline(out, sensor, *world, atoms);
+  Timeline timeline(out, sensor, *world, atoms, physical);
   std::ostringstream trace_text;
   std::unique_ptr<bt::TraceRecorder> recorder;
   if (!options.record.empty()) recorder = std::make_unique<bt::TraceRecorder>(trace_text);
