@@ -4,7 +4,11 @@ namespace btgc::arm {
 
 const Arm* ArmRunContext::arm(const sim::World& world, sim::BodyIndex robot, std::string* error) {
   auto found = arms_.find(robot);
-  if (found != arms_.end()) return found->second.get();
+  if (found != arms_.end()) {
+    // A mobile base moves the chain's base: every motion plans from where the base is now.
+    found->second->base = world.basePose(robot);
+    return found->second.get();
+  }
   if (robot >= world.bodyCount() || world.role(robot) != model::BodyRole::Robot) {
     *error = "'" + (robot < world.bodyCount() ? world.name(robot) : std::string("?")) +
              "' is not a robot";

@@ -1,6 +1,7 @@
 #include "runtime/sim/robot_model.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -72,6 +73,7 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
   }
 
   std::set<std::string> joint_names;
+  std::vector<const xml::Element*> planar;
   bool incomplete = false;  // a joint without parent or child: urdfdom explains that one
   std::map<std::string, std::pair<std::string, const xml::Element*>> parent_of;  // child link
   for (const xml::Element* joint : robot.childrenNamed("joint")) {
@@ -83,7 +85,9 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
       continue;
     }
     const std::string& t = type->value;
-    if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed") {
+    if (t == "planar") {
+      planar.push_back(joint);  // allowed as a mobile base only: checked once the root is known
+    } else if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed") {
       diags.report(DiagnosticKind::UrdfUnsupportedJoint, spanOf(file, *type), {name->value, t});
     }
     if (t == "revolute" || t == "prismatic") {
@@ -151,6 +155,26 @@ bool checkStructure(const xml::Element& robot, FileId file, DiagnosticSink& diag
                   "' both have no parent joint; a robot needs exactly one root link"});
     return false;
   }
+  // A planar joint is a mobile base (docs/decisions/012-mobile-base.md): the one joint out of a
+  // massless root frame, moving in the floor plane (axis z).
+  for (const xml::Element* joint : planar) {
+    const xml::Element* parent = joint->child("parent");
+    const xml::Element* axis = joint->child("axis");
+    const xml::Attribute* xyz = axis ? axis->attribute("xyz") : nullptr;
+    const std::string& parent_link = parent->attribute("link")->value;
+    std::size_t joints_out_of_parent = 0;
+    for (const auto& [child, entry] : parent_of) joints_out_of_parent += entry.first == parent_link;
+    bool from_root = roots.size() == 1 && parent_link == roots[0] && joints_out_of_parent == 1 &&
+                     !links.at(parent_link)->child("inertial");
+    double x = 1, y = 1, z = 0;
+    bool vertical = xyz && std::sscanf(xyz->value.c_str(), "%lf %lf %lf", &x, &y, &z) == 3 &&
+                    x == 0 && y == 0 && z > 0;
+    if (!from_root || !vertical)
+      diags.report(DiagnosticKind::UrdfUnsupportedJoint, spanOf(file, *joint->attribute("type")),
+                   {joint->attribute("name")->value, "planar"})
+          .hint = "a planar joint is supported as a mobile base only: the single joint out of a "
+                  "massless root link, with <axis xyz=\"0 0 1\"/>";
+  }
   return diags.errorCount() == errors_before;
 }
 
@@ -200,6 +224,12 @@ std::shared_ptr<const RobotModel> parseRobotModel(FileId file, const SourceMap& 
   robot->path = source.path();
   robot->file = file;
   robot->root_link = parsed->getRoot()->name;
+  for (const urdf::JointSharedPtr& joint : parsed->getRoot()->child_joints)
+    if (joint->type == urdf::Joint::PLANAR) {
+      // A mobile base: the robot's own frame is the base link the planar joint moves.
+      robot->base_joint = joint->name;
+      robot->root_link = joint->child_link_name;
+    }
   robot->tcp_link = findTcp(*parsed);
   std::set<std::string> on_chain;
   if (!robot->tcp_link.empty()) {

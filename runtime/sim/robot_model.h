@@ -29,7 +29,10 @@ struct RobotModel {
   std::string path;   // as given to the loader
   FileId file = kNoFile;
   std::shared_ptr<const urdf::ModelInterface> urdf;
-  std::string root_link;
+  std::string root_link;  // the robot's base: the URDF root, or the link a planar joint moves
+  // The planar joint (x, y, yaw) from a massless root frame to the base link of a mobile robot;
+  // empty for a robot whose root is welded to the world (docs/decisions/012-mobile-base.md).
+  std::string base_joint;
   std::string tcp_link;                     // "tcp" or "*_tcp"; empty for a robot without one
   std::vector<std::string> arm_joints;      // moving joints from the root to the TCP, in order
   std::vector<std::string> gripper_joints;  // prismatic joints off that chain (the fingers)

@@ -20,6 +20,35 @@ BodyIndex SceneBuilder::robot(const std::string& name, const model::Vec3& at, do
   return static_cast<BodyIndex>(scene.bodies.size() - 1);
 }
 
+std::string fetchUrdfPath() { return std::string(BTGC_SOURCE_ROOT) + "/stdlib/robots/fetch.urdf"; }
+
+BodyIndex SceneBuilder::fetch(const std::string& name, const model::Vec3& at, double yaw) {
+  BodyIndex body = robot(name, at, yaw);
+  scene.bodies[body].shape.urdf_path = fetchUrdfPath();
+  return body;
+}
+
+Eigen::Isometry3d fetchTableTcp(const Eigen::VectorXd& q) {
+  auto move = [](double x, double y, double z) {
+    return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
+  };
+  auto turn = [](double angle, const Eigen::Vector3d& axis) {
+    return Eigen::Isometry3d(Eigen::AngleAxisd(angle, axis));
+  };
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
+                        Z = Eigen::Vector3d::UnitZ();
+  return move(-0.086875, 0, 0.37743) * move(0, 0, q[0]) *  // torso_lift_joint
+         move(0.119525, 0, 0.34858) * turn(q[1], Z) *      // shoulder_pan_joint
+         move(0.117, 0, 0.06) * turn(q[2], Y) *            // shoulder_lift_joint
+         move(0.219, 0, 0) * turn(q[3], X) *               // upperarm_roll_joint
+         move(0.133, 0, 0) * turn(q[4], Y) *               // elbow_flex_joint
+         move(0.197, 0, 0) * turn(q[5], X) *               // forearm_roll_joint
+         move(0.1245, 0, 0) * turn(q[6], Y) *              // wrist_flex_joint
+         move(0.1385, 0, 0) * turn(q[7], X) *              // wrist_roll_joint
+         move(0.16645, 0, 0) *                             // gripper_axis
+         turn(M_PI / 2, Y);                                // tcp: z along the approach
+}
+
 BodyIndex SceneBuilder::urdfFixture(const std::string& name, const std::string& file,
                                     const model::Vec3& at, double yaw) {
   model::SceneBody body;

@@ -9,6 +9,7 @@
 namespace btgc::sim::testing {
 
 std::string pandaUrdfPath();
+std::string fetchUrdfPath();  // stdlib/robots/fetch.urdf: a mobile base, torso and 7-DoF arm
 
 // A domain that only interns names, and a scene under construction.
 struct SceneBuilder {
@@ -16,6 +17,7 @@ struct SceneBuilder {
   model::Scene scene;
 
   BodyIndex robot(const std::string& name, const model::Vec3& at, double yaw = 0);
+  BodyIndex fetch(const std::string& name, const model::Vec3& at, double yaw = 0);
   BodyIndex box(const std::string& name, model::BodyRole role, const model::Vec3& size,
                 const model::Vec3& at, double mass = 0, double yaw = 0);
   BodyIndex fixtureBox(const std::string& name, const model::Vec3& size, const model::Vec3& at) {
@@ -53,6 +55,11 @@ Eigen::VectorXd handDownAt(double x, double z);
 // The same with the TCP at (x, y, z) in the base frame: joint 1 turns towards the point and
 // joint 7 turns back so that the hand's x axis stays along the base's x axis.
 Eigen::VectorXd handDownAbove(double x, double y, double z);
+
+// The Fetch's TCP in its base frame from the joint table of robot_facts.md 2.5 (torso, then
+// the seven arm joints; the TCP at gripper_link's origin, z along its x), independent of the
+// URDF.
+Eigen::Isometry3d fetchTableTcp(const Eigen::VectorXd& q);
 
 // Minimum-jerk interpolation: the setpoint at time t of a move from `from` to `to` lasting T.
 JointSetpoint minimumJerk(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double t,

@@ -121,7 +121,11 @@ void World::settle(double seconds) {
 // ---------- robots
 
 const RobotModel& World::robotModel(BodyIndex robot) const { return *impl_->robot(robot).model; }
-Eigen::Isometry3d World::basePose(BodyIndex robot) const { return impl_->robot(robot).base; }
+Eigen::Isometry3d World::basePose(BodyIndex robot) const {
+  const RobotInstance& r = impl_->robot(robot);
+  if (!r.base_mobod.isValid()) return r.base;
+  return toEigen(impl_->matter.getMobilizedBody(r.base_mobod).getBodyTransform(impl_->state()));
+}
 const std::vector<std::string>& World::jointNames(BodyIndex robot) const {
   return impl_->robot(robot).joint_names;
 }
@@ -214,7 +218,7 @@ void World::releaseWhenTaken(BodyIndex robot) {
 
 Eigen::Isometry3d World::pose(BodyIndex body) const {
   const model::SceneBody& b = impl_->bodies.at(body);
-  if (b.role == model::BodyRole::Robot) return impl_->robot(body).base;
+  if (b.role == model::BodyRole::Robot) return basePose(body);
   if (b.role == model::BodyRole::Fixture) return toEigen(scenePose(b.pose));
   return toEigen(
       impl_->matter.getMobilizedBody(impl_->object(body).mobod).getBodyTransform(impl_->state()));

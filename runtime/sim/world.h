@@ -80,6 +80,17 @@ struct Contact {
   double max_depth = 0;          // deepest penetration, m (negative: a gap within tolerance)
 };
 
+// A mobile base's pose in the floor plane, world frame: position and heading (yaw about z). As a
+// velocity or acceleration: the time derivatives of the three.
+struct PlanarPose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+// What a mobile base's controller tracks (docs/worlds.md, "Mobile base").
+struct BaseSetpoint {
+  PlanarPose pose, velocity, acceleration;
+};
+
 // A copy of the whole physical state (bodies, joints, setpoints, grasps, time). Cheap to copy;
 // valid only for the World it came from.
 class WorldSnapshot {
@@ -147,6 +158,18 @@ class World {
   // Marks the robot's held object to be let go in the instant another hand grips it (a
   // handover: the grip moves from one hand to the other with no moment in which both hold it).
   void releaseWhenTaken(BodyIndex robot);
+
+  // ---- mobile bases (a URDF whose root frame moves its base link through a planar joint).
+  // basePose() is then the base link's current pose. The base is driven by its own controller:
+  // a force-limited PD on (x, y, yaw) with the drive force along the heading limited by the
+  // wheel torques, the side force by friction, the turning torque by the wheels' lever.
+  bool hasMobileBase(BodyIndex robot) const;
+  PlanarPose basePlanarPose(BodyIndex robot) const;      // throws for a robot without one
+  PlanarPose basePlanarVelocity(BodyIndex robot) const;
+  void setBaseSetpoint(BodyIndex robot, const BaseSetpoint& setpoint);
+  const BaseSetpoint& baseSetpoint(BodyIndex robot) const;
+  // Teleports the base (scenario set-up): at rest there, holding it; a held object follows.
+  void setBasePose(BodyIndex robot, const PlanarPose& pose);
 
   // ---- objects (free bodies); pose() also answers for fixtures, robots (base) and regions
   Eigen::Isometry3d pose(BodyIndex body) const;

@@ -163,9 +163,12 @@ bool addRobot(World::Impl& world, BodyIndex index, const model::SceneBody& body,
   urdf::LinkConstSharedPtr root = urdf.getLink(robot.model->root_link);
   SimTK::Transform X_GB = scenePose(body.pose);
   robot.base = toEigen(X_GB);
-  SimTK::MobilizedBody::Weld base(world.matter.updGround(), X_GB,
-                                  SimTK::Body::Rigid(linkMassProperties(*root, false)),
-                                  SimTK::Transform());
+  SimTK::MobilizedBody base =
+      robot.model->base_joint.empty()
+          ? SimTK::MobilizedBody::Weld(world.matter.updGround(), X_GB,
+                                       SimTK::Body::Rigid(linkMassProperties(*root, false)),
+                                       SimTK::Transform())
+          : addMobileBase(world, robot, body, linkMassProperties(*root, true));
   robot.link_mobods[root->name] = base.getMobilizedBodyIndex();
   addUrdfTree(world, urdf, *root, base, robot.link_mobods);
 
@@ -309,6 +312,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
   w.contact = contact_force;
   SimTK::Force::Custom(w.forces, new ArmControlForce(w));
   SimTK::Force::Custom(w.forces, new GripForce(w));
+  addBaseController(w);
 
   for (std::size_t r = 0; r < w.robots.size(); ++r) {
     if (!w.robots[r].tcp_mobod.isValid()) continue;
@@ -351,6 +355,7 @@ std::unique_ptr<World> World::build(const model::Domain& domain, const model::Sc
     robot.control.setpoint = JointSetpoint{q, Eigen::VectorXd::Zero(q.size()), {}};
     robot.control.gripper_command = open;
     robot.control.width_at_last_check = open;
+    initMobileBase(w, state, robot);
   }
   w.system.realize(state, SimTK::Stage::Position);
   for (RobotInstance& robot : w.robots) refreshControlGains(w, state, robot);

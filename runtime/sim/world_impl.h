@@ -57,6 +57,7 @@ struct RobotControl {
   std::optional<SimTK::Transform> elastic_grip;
   // Let go of `held` in the instant another hand grips it (a handover: no moment with two).
   bool release_when_taken = false;
+  BaseSetpoint base;  // a mobile base's setpoint (runtime/sim/mobile_base.cpp)
 };
 
 struct RobotInstance {
@@ -70,7 +71,13 @@ struct RobotInstance {
   std::vector<JointLimit> limits;
   std::vector<JointLimit> finger_limits;
   SimTK::MobilizedBodyIndex tcp_mobod;                   // invalid when the robot has no TCP
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // where the scene put it
+  // A mobile base (RobotModel::base_joint): the base link's Planar mobilizer, its first
+  // mobility index (u = yaw rate, then x and y velocity, ground frame) and the mass and yaw
+  // inertia the base controller's gains are set for.
+  SimTK::MobilizedBodyIndex base_mobod;  // invalid for a welded robot
+  int base_u = -1;
+  double base_mass = 0, base_yaw_inertia = 0;
 
   RobotControl control;  // commands and grasp state: what a snapshot saves besides the State
   mutable Eigen::VectorXd last_torques;  // written by the controller, for tests and traces
@@ -219,6 +226,14 @@ SimTK::Transform scenePose(const model::Pose& pose);
 inline constexpr int kGraspYawVariants = 12;  // every 30 deg: a grasp snaps by at most 15 deg
 SimTK::Transform graspFrameOnObject(const ObjectInstance& object);
 SimTK::Transform graspFrameOnHand(double yaw);
+
+// mobile_base.cpp: the base link's Planar mobilizer (for a robot whose URDF root is a planar
+// joint), its initial pose in `state` once the model is realized, and the base controller force.
+SimTK::MobilizedBody addMobileBase(World::Impl& world, RobotInstance& robot,
+                                   const model::SceneBody& body,
+                                   const SimTK::MassProperties& base_mass);
+void initMobileBase(World::Impl& world, SimTK::State& state, RobotInstance& robot);
+void addBaseController(World::Impl& world);
 
 // Conversions between Simbody and Eigen.
 inline Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
