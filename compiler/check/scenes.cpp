@@ -1,5 +1,7 @@
 // Pass 4: scenes. Each item becomes a model::SceneBody: type, shape (sizes in metres, or a URDF
 // file that must exist), pose, mass and the properties of scene_properties.h.
+#include <algorithm>
+
 #include "compiler/check/load.h"
 #include "compiler/check/quantity.h"
 #include "compiler/check/scene_properties.h"
@@ -38,7 +40,22 @@ constexpr ShapeRule kShapes[] = {
     {"box", Shape::Kind::Box, 3},       {"cylinder", Shape::Kind::Cylinder, 2},
     {"sphere", Shape::Kind::Sphere, 1}, {"region", Shape::Kind::Region, 2},
     {"urdf", Shape::Kind::Urdf, 1},
+    // An open-top bin: a box's outline with a floor and four walls of the fourth size.
+    {"bin", Shape::Kind::Box, 4},
 };
+
+// A bin's wall must leave an interior: thinner than half its narrower side and than its height.
+bool checkBinWall(CheckContext& ctx, const ast::Expr& wall_arg, const Shape& shape) {
+  const double limit = std::min({shape.size[0] / 2, shape.size[1] / 2, shape.size[2]});
+  if (shape.wall < limit) return true;
+  ctx.diags.report(DiagnosticKind::UnitMismatch, wall_arg.span(),
+                   {"a wall thinner than " + model::formatQuantity(limit, ValueKind::Length) +
+                        " (half the bin's narrower side, and less than its height)",
+                    ctx.text(wall_arg.span())})
+      .hint = "a bin(x, y, z, wall) is an open box: a floor and four walls `wall` thick inside "
+              "its x by y by z outline";
+  return false;
+}
 
 // A URDF path, resolved like an import: next to the file, then the import paths.
 std::optional<std::string> resolveUrdf(CheckContext& ctx, const ast::StringExpr& path) {
@@ -109,9 +126,11 @@ bool checkShape(CheckContext& ctx, const ast::CallExpr& call, Shape& shape) {
                        {"a positive length", model::formatQuantity(*size, ValueKind::Length)});
       size.reset();
     }
-    if (size) shape.size[i] = *size;
-    else ok = false;
+    if (!size) ok = false;
+    else if (i < 3) shape.size[i] = *size;
+    else shape.wall = *size;  // bin(x, y, z, wall)
   }
+  if (ok && shape.wall > 0) ok = checkBinWall(ctx, *call.args[3], shape);
   return ok;
 }
 

@@ -114,6 +114,38 @@ scene s {
   CHECK(c.diagnostics.diagnostics()[1].message == "(1.5, 0, 0) is not a color");
 }
 
+TEST_CASE("bin(x, y, z, wall) is a box outline with a wall thickness: an open box") {
+  Checked c = checkText(R"(
+scene s {
+  object tub: movable = bin(7.5cm, 30cm, 7cm, 1.2cm) at (0, 0, 0) mass 2kg;
+  fixture tray: surface = bin(20cm, 20cm, 3cm, 5mm);
+}
+)");
+  INFO(c.dump());
+  REQUIRE(c.hasModel());
+  const model::Scene& scene = c.domain().scenes[0];
+  const model::Shape& tub = scene.bodies[0].shape;
+  CHECK(tub.kind == model::Shape::Kind::Box);  // everything that reads the outline sees a box
+  CHECK(tub.size[1] == doctest::Approx(0.3));
+  CHECK(tub.wall == doctest::Approx(0.012));
+  CHECK(scene.bodies[1].shape.wall == doctest::Approx(0.005));
+}
+
+TEST_CASE("a bin's wall must leave an interior (E044); a bin takes four sizes (E041)") {
+  Checked c = checkText(R"(
+scene s {
+  object wide_wall: movable = bin(6cm, 30cm, 7cm, 3cm) mass 1kg;
+  object low: movable = bin(30cm, 30cm, 1cm, 2cm) mass 1kg;
+  object short: movable = bin(30cm, 30cm, 1cm) mass 1kg;
+}
+)");
+  INFO(c.dump());
+  REQUIRE(c.codes() == std::vector<std::string>{"E044", "E044", "E041"});
+  CHECK(c.first("E044")->message ==
+        "expected a wall thinner than 0.03m (half the bin's narrower side, and less than its "
+        "height), found 3cm");
+}
+
 TEST_CASE("positions are (x, y, z) of lengths (E044); properties are not repeated (E030)") {
   Checked c = checkText(R"(
 scene s {

@@ -170,6 +170,10 @@ using Vec3 = std::array<double, 3>;
 struct Shape {
   enum class Kind : std::uint8_t { Box, Cylinder, Sphere, Region, Urdf } kind = Kind::Box;
   Vec3 size{0, 0, 0};    // box: x, y, z; cylinder: radius, height, 0; sphere: radius; region: x, y
+  // Box only: > 0 for an open-top bin, `bin(x, y, z, wall)` — a floor and four walls this thick
+  // inside the box's outline; everything that reads the outline (tops, footprints, grasps)
+  // treats it as the box (docs/decisions/013-movable-containers.md).
+  double wall = 0;
   std::string urdf_path; // Kind::Urdf: resolved path of the file
   std::string urdf_as_written;  // Kind::Urdf: the path in the source (stable across machines)
 };

@@ -146,6 +146,9 @@ class DomainPrinter {
   std::string shape(const Shape& s) const {
     switch (s.kind) {
       case Shape::Kind::Box:
+        if (s.wall > 0)
+          return "bin(" + number(s.size[0]) + ", " + number(s.size[1]) + ", " + number(s.size[2]) +
+                 ", " + number(s.wall) + ")";
         return "box(" + number(s.size[0]) + ", " + number(s.size[1]) + ", " + number(s.size[2]) + ")";
       case Shape::Kind::Cylinder:
         return "cylinder(" + number(s.size[0]) + ", " + number(s.size[1]) + ")";

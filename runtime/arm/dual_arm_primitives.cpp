@@ -16,6 +16,10 @@ constexpr double kHoverHeight = 0.08;    // m above a grip point before descendi
 constexpr double kEndInset = 0.05;       // m from an object's end to where a hand grips it
 constexpr double kGripDepth = 0.025;     // m below an object's top face for the TCP
 constexpr double kBackOff = 0.10;        // m the letting-go hand retreats
+// m between a carried object's bottom and the top of the surface it is carried onto, at least:
+// a tree skips lift_together's lift once both hands hold (its goal is sensed), so the carry
+// may start from the table, below a raised board.
+constexpr double kCarryClearance = 0.05;
 
 using Steps = std::vector<std::unique_ptr<PrimitiveStep>>;
 // A stage makes its steps when it starts, from the world as it is then.
@@ -296,7 +300,17 @@ std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex
 std::unique_ptr<PrimitiveStep> makePlaceTogether(sim::BodyIndex a, sim::BodyIndex b,
                                                  sim::BodyIndex x, sim::BodyIndex s) {
   std::vector<Stage> stages;
-  // 1. Carry x over s's centre at the height it has.
+  // 1. Raise x until its bottom clears s's top (when it is lower), then 2. carry it over s's
+  //    centre at that height.
+  stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
+    if (!holds(w, a, x, reason) || !holds(w, b, x, reason)) return false;
+    const double bottom = 2 * w.pose(x).translation().z() - topOf(w, x);
+    const double rise = topOf(w, s) + kCarryClearance - bottom;
+    if (rise <= 0) return true;
+    steps->push_back(std::make_unique<Translate>(a, Eigen::Vector3d(0, 0, rise)));
+    steps->push_back(std::make_unique<Translate>(b, Eigen::Vector3d(0, 0, rise)));
+    return true;
+  });
   stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
     if (!holds(w, a, x, reason) || !holds(w, b, x, reason)) return false;
     Eigen::Vector3d offset = w.pose(s).translation() - w.pose(x).translation();
@@ -305,7 +319,7 @@ std::unique_ptr<PrimitiveStep> makePlaceTogether(sim::BodyIndex a, sim::BodyInde
     steps->push_back(std::make_unique<Translate>(b, offset));
     return true;
   });
-  // 2. Lower it until its bottom is 3 mm above s's top.
+  // 3. Lower it until its bottom is 3 mm above s's top.
   stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
     if (!holds(w, a, x, reason) || !holds(w, b, x, reason)) return false;
     const double bottom = 2 * w.pose(x).translation().z() - topOf(w, x);

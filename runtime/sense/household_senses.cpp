@@ -16,7 +16,8 @@ std::optional<double> openFraction(const sim::World& world, BodyIndex fixture) {
 
 bool insideOf(const sim::World& world, BodyIndex x, BodyIndex c) {
   if (x == c || world.role(x) != model::BodyRole::Object || world.holder(x)) return false;
-  if (world.role(c) != model::BodyRole::Fixture) return false;
+  if (world.role(c) == model::BodyRole::Robot) return false;
+  // A URDF fixture's `inside` link, or a bin's space between its walls (fixture or object).
   const auto interior = world.interior(c);
   if (!interior) return false;
   const Eigen::Vector3d local = interior->pose.inverse() * world.pose(x).translation();
@@ -74,7 +75,7 @@ std::optional<Eigen::Isometry3d> interiorSpot(RealizeContext& ctx, BodyIndex x, 
     pose.translation() = interior->pose * local;
     bool free = true;
     for (BodyIndex y : w.bodies(model::BodyRole::Object)) {
-      if (y == x || w.holder(y)) continue;
+      if (y == x || y == c || w.holder(y)) continue;  // a bin's outline holds the spot
       const Eigen::Vector3d gap = (w.pose(y).translation() - pose.translation()).cwiseAbs() -
                                   worldHalfExtents(w, y) - half;
       if (gap.maxCoeff() < 0.01) free = false;
@@ -87,8 +88,14 @@ std::optional<Eigen::Isometry3d> interiorSpot(RealizeContext& ctx, BodyIndex x, 
 bool realizeInside(RealizeContext& ctx, const SenseArgs& a, bool value) {
   sim::World& w = ctx.world();
   const BodyIndex x = a[0], c = a[1];
+  // What is inside a movable bin stays where it is only while the bin does: the bin is pinned
+  // with it (its own support comes first: `inside` is a support relation).
+  auto pinBoth = [&] {
+    ctx.pin(x);
+    if (w.role(c) == model::BodyRole::Object) ctx.pin(c);
+  };
   if (insideOf(w, x, c) == value) {
-    if (value) ctx.pin(x);
+    if (value) pinBoth();
     return true;
   }
   if (w.role(x) != model::BodyRole::Object) return ctx.fail(w.name(x) + " is a fixture");
@@ -96,11 +103,12 @@ bool realizeInside(RealizeContext& ctx, const SenseArgs& a, bool value) {
     return ctx.fail(w.name(x) + " would have to move " + (value ? "into " : "out of ") +
                     w.name(c) + ", but another literal fixed where it is");
   if (!value) return ctx.moveAway(x, {c});
-  if (!w.interior(c)) return ctx.fail(w.name(c) + " has no inside (a URDF `inside` link)");
+  if (!w.interior(c))
+    return ctx.fail(w.name(c) + " has no inside (a URDF `inside` link or a bin(x, y, z, wall))");
   const auto spot = interiorSpot(ctx, x, c);
   if (!spot) return ctx.fail("no room for " + w.name(x) + " inside " + w.name(c));
   w.setObjectPose(x, *spot);
-  ctx.pin(x);
+  pinBoth();
   return true;
 }
 
@@ -173,7 +181,8 @@ void addHouseholdSenses(SenseRegistry& registry) {
                 },
                 realizeInside,
                 1,
-                "x is not held and its centre lies in c's interior box"});
+                "x is not held and its centre lies in c's interior box",
+                /*support_relation=*/true});
   registry.add({"door_open",
                 {A::Body},
                 [](const sim::World& w, const SenseArgs& a, const SenseTolerances&) {

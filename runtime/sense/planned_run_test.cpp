@@ -2,9 +2,12 @@
 // examples/cover.btg, and a planned run that recovers from a disturbance.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "compiler/plan/plan.h"
 #include "runtime/bt/bt.h"
 #include "runtime/sense/physical_backend.h"
+#include "runtime/sense/realize.h"
 #include "runtime/sense/test_worlds.h"
 
 namespace btgc::sense {
@@ -19,7 +22,8 @@ struct PlannedRun {
 };
 
 PlannedRun runPlanned(const Example& e, const std::string& task_name,
-                      std::function<void(sim::World&, PhysicalBackend&)> disturb = {}) {
+                      std::function<void(sim::World&, PhysicalBackend&)> disturb = {},
+                      std::function<void(sim::World&)> prepare = {}) {
   const model::Domain& domain = *e.domain;
   const auto set_index = static_cast<std::uint32_t>(e.set - domain.task_sets.data());
   std::uint32_t task = 0;
@@ -30,6 +34,7 @@ PlannedRun runPlanned(const Example& e, const std::string& task_name,
   REQUIRE(planned.tasks.at(0).tree);
 
   std::unique_ptr<sim::World> world = e.world();
+  if (prepare) prepare(*world);
   PredicateSensor sensor(domain, *e.set);
   PhysicalBackend backend(*world, sensor);
   if (disturb) {
@@ -64,6 +69,49 @@ TEST_CASE("every goal of Blocks and Cover runs to success in simulation") {
       CHECK(run.unmet == "");
     }
   }
+}
+
+// Storage: a lego each into the bin (one arm each), the bin onto the board (two arms together).
+TEST_CASE("every goal of Storage runs to success in simulation") {
+  Example storage("storage.btg");
+  for (const model::Task& task : storage.set->tasks) {
+    const std::string name = storage.domain->nameOf(task.name);
+    CAPTURE(name);
+    const PlannedRun run = runPlanned(storage, name);
+    CHECK(run.result.status == bt::NodeStatus::Success);
+    CHECK(run.unmet == "");
+    MESSAGE("Storage." << name << ": " << run.result.time << " s simulated");
+  }
+}
+
+TEST_CASE("a lego inside the bin rides along when two arms carry the bin onto the board") {
+  Example storage("storage.btg");
+  const sim::BodyIndex lego = storage.body("left_lego"), bin = storage.body("center_big_box");
+  PredicateSensor probe(*storage.domain, *storage.set);
+  const model::GroundLiteral in_bin = storage.literal("In(left_lego, center_big_box)");
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
+  double highest = 0;
+  bool always_inside = true;
+  const PlannedRun run = runPlanned(
+      storage, "hard",
+      [&](sim::World& w, PhysicalBackend&) {
+        always_inside = always_inside && probe.holds(w, in_bin.predicate, in_bin.args).value_or(false);
+        end = w.pose(lego).translation();
+        highest = std::max(highest, end.z());
+      },
+      [&](sim::World& w) {
+        const RealizeResult r = realizeState(w, probe, {in_bin});
+        REQUIRE(r.ok);
+        start = w.pose(lego).translation();
+        CHECK(w.pose(bin).translation().x() == doctest::Approx(0.3));
+      });
+  CHECK(run.result.status == bt::NodeStatus::Success);
+  CHECK(run.unmet == "");
+  CHECK(always_inside);
+  // The bin went 20 cm along x onto the 2 cm board, lifted clear of it on the way; the lego with it.
+  CHECK(end.x() - start.x() == doctest::Approx(0.2).epsilon(0.05));
+  CHECK(end.z() - start.z() == doctest::Approx(0.02).epsilon(0.15));
+  CHECK(highest > start.z() + 0.05);
 }
 
 TEST_CASE("a planned run recovers when a block it has stacked is knocked back to the table") {

@@ -9,7 +9,7 @@ add_library(btgc_sim STATIC
   xml_scan.cpp robot_model.cpp
   contact_force.cpp arm_controller.cpp grasp.cpp grip_force.cpp fixtures.cpp liquids.cpp
   world_build.cpp world.cpp mobile_base.cpp
-  world_fixtures.cpp)
+  world_fixtures.cpp bins.cpp)
 target_include_directories(btgc_sim PUBLIC ${BTGC_SOURCE_ROOT})
 target_link_libraries(btgc_sim
   PUBLIC btgc_diagnostics btgc_model Eigen3::Eigen

@@ -8,6 +8,7 @@
 #include <urdf_model/model.h>
 
 #include "runtime/sim/arm_controller.h"
+#include "runtime/sim/bins.h"
 #include "runtime/sim/contact_force.h"
 #include "runtime/sim/grip_force.h"
 #include "runtime/sim/world_impl.h"
@@ -215,7 +216,9 @@ bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body
       shape.kind == Shape::Kind::Box      ? SimTK::UnitInertia::brick(s[0] / 2, s[1] / 2, s[2] / 2)
       : shape.kind == Shape::Kind::Sphere ? SimTK::UnitInertia::sphere(s[0])
                                           : SimTK::UnitInertia::cylinderAlongZ(s[0], s[1] / 2);
-  SimTK::Body::Rigid rigid(SimTK::MassProperties(body.mass, SimTK::Vec3(0), body.mass * unit));
+  SimTK::Body::Rigid rigid(isBin(shape) ? binMassProperties(shape, body.mass)
+                                         : SimTK::MassProperties(body.mass, SimTK::Vec3(0),
+                                                                 body.mass * unit));
   SimTK::MobilizedBody::Free mobod(world.matter.updGround(), SimTK::Transform(), rigid,
                                    SimTK::Transform());
   ObjectInstance object;
@@ -225,7 +228,10 @@ bool addObject(World::Impl& world, BodyIndex index, const model::SceneBody& body
       object.grasp_point = SimTK::Vec3(offset[0], offset[1], offset[2]);
   world.objects[index] = object;
   world.addVessel(index, body);
-  world.solids.push_back(solidFor(index, shape, object.mobod, SimTK::Transform(), false));
+  if (isBin(shape))
+    addBinSolids(world.solids, index, object.mobod, SimTK::Transform(), shape, false);
+  else
+    world.solids.push_back(solidFor(index, shape, object.mobod, SimTK::Transform(), false));
   return true;
 }
 
@@ -241,7 +247,10 @@ bool addFixture(World::Impl& world, BodyIndex index, const model::SceneBody& bod
     return false;
   }
   if (shape.kind == Shape::Kind::Region) return true;  // a marked area: no collision
-  world.solids.push_back(solidFor(index, shape, SimTK::GroundIndex, scenePose(body.pose), true));
+  if (isBin(shape))
+    addBinSolids(world.solids, index, SimTK::GroundIndex, scenePose(body.pose), shape, true);
+  else
+    world.solids.push_back(solidFor(index, shape, SimTK::GroundIndex, scenePose(body.pose), true));
   return true;
 }
 

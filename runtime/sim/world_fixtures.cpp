@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "runtime/sim/bins.h"
 #include "runtime/sim/contact_force.h"
 #include "runtime/sim/world_impl.h"
 
@@ -56,6 +57,11 @@ std::optional<Eigen::Isometry3d> World::linkPose(BodyIndex fixture, std::string_
 }
 
 std::optional<World::Interior> World::interior(BodyIndex fixture) const {
+  if (fixture < impl_->bodies.size() && isBin(impl_->bodies[fixture].shape)) {
+    Interior in = binInterior(impl_->bodies[fixture].shape);  // in the bin's frame: move it along
+    in.pose = pose(fixture) * in.pose;
+    return in;
+  }
   const FixtureInstance* f = fixtureOf(*impl_, fixture);
   if (!f || !f->interior) return std::nullopt;
   auto X = impl_->linkTransform(impl_->state(), fixture, f->interior->first);
