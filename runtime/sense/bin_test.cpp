@@ -11,7 +11,8 @@ namespace {
 
 using testing::Example;
 
-// The storage bin (examples/storage.btg) on a table: 7.5 × 30 × 7 cm, walls and floor 1.2 cm.
+// The storage bin's shape (examples/storage.btg) on a table: 7.5 × 30 × 7 cm, walls and floor
+// 1.2 cm (lighter here: these tests are about what is inside).
 const char* kBench = R"(domain bins;
 import "std/household.btg";
 
@@ -87,6 +88,53 @@ TEST_CASE("the realizer puts legos inside the bin at free spots, and out of it")
   CHECK(r.ok);
   CHECK_FALSE(s("In(a, crate)"));
   CHECK(s("In(b, crate)"));
+}
+
+// The Storage bin (examples/storage.btg: 10 kg) where the left Panda of that scene reaches it.
+const char* kOneArm = R"(domain one_arm;
+import "std/household.btg";
+
+// Grip the bin's middle across its width and lift it 10 cm.
+policy solo_lift(r: arm, x: movable) {
+  open(r);
+  reach(r, above(x.grasp, 10cm), 90deg);
+  reach(r, x.grasp, 90deg);
+  close(r);
+  lift(r, 10cm);
+}
+
+action LiftAlone(r: arm, x: bin, s: surface) {
+  pre: HandEmpty(r), On(x, s);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: solo_lift;
+}
+
+scene storage_left {
+  robot left_franka: arm = urdf("robots/panda.urdf") at (0, 0.5, 0);
+  fixture center_table: place = box(50cm, 60cm, 4cm) at (0.4, 0, -0.02);
+  object center_big_box: bin = bin(7.5cm, 30cm, 7cm, 1.2cm) at (0.3, 0, 0.035) mass 10kg;
+}
+
+tasks OneArm in storage_left {
+  init: HandEmpty(left_franka), On(center_big_box, center_table);
+  task t: goal Holding(left_franka, center_big_box);
+}
+)";
+
+TEST_CASE("one arm alone cannot lift the 10 kg Storage bin: the lift stalls") {
+  Example e("one_arm.btg", kOneArm);
+  PredicateSensor sensor(*e.domain, *e.set);
+  std::unique_ptr<sim::World> world = e.world();
+  const sim::BodyIndex bin = e.body("center_big_box");
+  const std::vector<ExecutionRecord> runs =
+      testing::runActions(e, *world, sensor, {"LiftAlone(left_franka, center_big_box, center_table)"});
+  // The grasp engages, but the lift stalls at the torque limits with the bin barely off the
+  // table (two arms carry it onto the board: planned_run_test.cpp).
+  REQUIRE(runs.size() == 1);
+  CHECK(runs[0].status == bt::NodeStatus::Failure);
+  CHECK(runs[0].reason.find("lift") != std::string::npos);
+  CHECK(world->pose(bin).translation().z() - 0.035 < 0.03);
 }
 
 }  // namespace

@@ -4,8 +4,6 @@
 // simulated Panda (a one-action tree each), and the outcome is sensed from physics.
 #include <doctest/doctest.h>
 
-#include "runtime/bt/bt.h"
-#include "runtime/sense/physical_backend.h"
 #include "runtime/sense/realize.h"
 #include "runtime/sense/test_worlds.h"
 
@@ -71,29 +69,8 @@ struct Table {
     for (const std::string& p : r.problems) MESSAGE(p);
     REQUIRE(r.ok);
   }
-  // "Stack(panda, a, b)" as an action leaf.
-  model::BtNode action(const std::string& text) const {
-    model::BtNode n;
-    n.kind = model::BtNode::Kind::Action;
-    const std::size_t open = text.find('(');
-    n.id = *example.domain->findAction(text.substr(0, open));
-    n.args = example.literal("On" + text.substr(open)).args;  // the argument parser of literals
-    return n;
-  }
-  // Runs the actions in sequence, unguarded: each policy runs to its end.
   std::vector<ExecutionRecord> run(const std::vector<std::string>& actions) {
-    model::BtNode root;
-    root.kind = model::BtNode::Kind::Sequence;
-    for (const std::string& a : actions) root.children.push_back(action(a));
-    PhysicalBackend backend(*world, sensor);
-    bt::Tree tree(root, {example.domain.get(), example.set});
-    bt::RunOptions options;
-    options.max_time = 40;
-    bt::run(tree, backend, options);
-    for (const ExecutionRecord& r : backend.executions())
-      MESSAGE(r.action << " " << std::string(bt::statusName(r.status)) << " " << r.reason);
-    world->settle(0.5);
-    return backend.executions();
+    return testing::runActions(example, *world, sensor, actions);
   }
 };
 

@@ -7,6 +7,7 @@
 #include "compiler/base/file_system.h"
 #include "compiler/check/check.h"
 #include "compiler/diagnostics/diagnostics.h"
+#include "runtime/bt/bt.h"
 
 namespace btgc::sense::testing {
 
@@ -78,6 +79,32 @@ model::GroundLiteral Example::literal(const std::string& text) const {
     lit.args.push_back(object(arg));
   }
   return lit;
+}
+
+std::vector<ExecutionRecord> runActions(const Example& e, sim::World& world,
+                                        const PredicateSensor& sensor,
+                                        const std::vector<std::string>& actions, double max_time) {
+  model::BtNode root;
+  root.kind = model::BtNode::Kind::Sequence;
+  for (const std::string& text : actions) {
+    model::BtNode leaf;
+    leaf.kind = model::BtNode::Kind::Action;
+    const std::size_t open = text.find('(');
+    const auto action = e.domain->findAction(text.substr(0, open));
+    REQUIRE_MESSAGE(action, text);
+    leaf.id = *action;
+    leaf.args = e.literal("On" + text.substr(open)).args;  // the argument parser of literals
+    root.children.push_back(std::move(leaf));
+  }
+  PhysicalBackend backend(world, sensor);
+  bt::Tree tree(root, {e.domain.get(), e.set});
+  bt::RunOptions options;
+  options.max_time = max_time;
+  bt::run(tree, backend, options);
+  for (const ExecutionRecord& r : backend.executions())
+    MESSAGE(r.action << " " << std::string(bt::statusName(r.status)) << " " << r.reason);
+  world.settle(0.5);
+  return backend.executions();
 }
 
 }  // namespace btgc::sense::testing

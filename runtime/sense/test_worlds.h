@@ -7,6 +7,7 @@
 
 #include "compiler/base/source.h"
 #include "compiler/model/domain.h"
+#include "runtime/sense/physical_backend.h"
 #include "runtime/sim/world.h"
 
 namespace btgc::sense::testing {
@@ -28,5 +29,13 @@ struct Example {
   // "On(a, b)" -> a ground literal of the task set ("not On(a, b)" negated).
   model::GroundLiteral literal(const std::string& text) const;
 };
+
+// Runs the actions ("Pick(panda, a, table)") one after the other on the world, unguarded (a
+// Sequence of action leaves: each policy runs to its end, as no goal halts it), then lets the
+// world settle for 0.5 s. Returns the executions, each also printed into the test log.
+std::vector<ExecutionRecord> runActions(const Example& e, sim::World& world,
+                                        const PredicateSensor& sensor,
+                                        const std::vector<std::string>& actions,
+                                        double max_time = 40);
 
 }  // namespace btgc::sense::testing
