@@ -14,11 +14,13 @@ set(arm_test_libs btgc_arm_kinematics)
 if(TARGET btgc_sim)
   add_library(btgc_arm STATIC
     arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp fixture_primitives.cpp
+    base_primitives.cpp
     dual_arm_primitives.cpp policy_runner.cpp)
   target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
   list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
                         arm_run_context_test.cpp)
   list(APPEND arm_test_libs btgc_arm)
+  list(APPEND arm_tests base_primitives_test.cpp)
   # Scenes are built in code with the simulation's own test helper (runtime/sim/test_scenes.h);
   # compiled here when runtime/sim does not publish it as a library.
   if(TARGET btgc_sim_testing)

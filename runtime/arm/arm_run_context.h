@@ -46,8 +46,12 @@ class ArmRunContext {
   const Arm* arm(const sim::World& world, sim::BodyIndex robot, std::string* error);
 
  private:
+  // A mobile robot's arm: the base where it is now, the torso held at its height.
+  void refreshMobileArm(const sim::World& world, Arm& arm) const;
+
   ArmOptions options_;
   std::map<sim::BodyIndex, std::unique_ptr<Arm>> arms_;
+  std::map<sim::BodyIndex, KinematicChain> mobile_chains_;  // with the torso free
 };
 
 }  // namespace btgc::arm

@@ -5,6 +5,12 @@
 #include <vector>
 
 namespace btgc::arm {
+namespace {
+
+// A straight line slower than this is compared with the joint-space move (s).
+constexpr double kSlowLine = 5.0;
+
+}  // namespace
 
 MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_start,
                             const Eigen::Isometry3d& target, const MotionOptions& options) {
@@ -98,7 +104,10 @@ double planCost(const KinematicChain& chain, const JointVector& q_start, const M
 MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
                      const Eigen::Isometry3d& target, const MotionOptions& options) {
   MotionPlan line = planStraightLine(chain, q_start, target, options);
-  if (line.ok || !options.allow_joint_space_fallback) return line;
+  if (!options.allow_joint_space_fallback) return line;
+  // A line that winds the arm through its redundancy (a Fetch starting with its arm stretched
+  // out and the hand turning 90° on the way: 294 s for 0.6 m) loses to a joint-space move.
+  if (line.ok && line.trajectory.duration() <= kSlowLine) return line;
 
   MotionPlan plan;
   plan.target = target;
@@ -118,6 +127,8 @@ MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
         planCost(chain, q_start, candidate, options) < planCost(chain, q_start, plan, options))
       plan = std::move(candidate);
   }
+  if (line.ok && (!plan.ok || line.trajectory.duration() <= 2 * plan.trajectory.duration()))
+    return line;
   if (plan.ok) plan.reason.clear();
   return plan;
 }

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "runtime/arm/base_primitives.h"
 #include "runtime/arm/dual_arm_primitives.h"
 #include "runtime/arm/fixture_primitives.h"
 #include "runtime/arm/keypoints.h"
@@ -174,6 +175,16 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                                   std::string* e) -> std::optional<Value> {
                  if (!expect("out_of", a, {K::Body, K::Point, K::Number}, e)) return std::nullopt;
                  return Value::ofPoint(outOf(c, a[0].body, a[1].point, a[2].number));
+               }));
+
+  // A mobile base (stdlib/std/household.btg).
+  registry.add("move_base", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("move_base", a, {K::Body, K::Point, K::Number}, e)) return nullptr;
+                 return makeMoveBase(a[0].body, a[1].point, a[2].number);
+               }));
+  registry.add("navigate", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("navigate", a, {K::Body, K::Body}, e)) return nullptr;
+                 return makeNavigate(a[0].body, a[1].body);
                }));
 
   // Two arms (stdlib/std/dual_arm.btg).

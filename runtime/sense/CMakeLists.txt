@@ -13,7 +13,8 @@ if(TARGET btgc_check)
                                  standard_senses_test.cpp realize_test.cpp
                                  physical_backend_test.cpp planned_run_test.cpp
                                  household_senses_test.cpp bin_test.cpp
-                                 tabletop_failures_test.cpp)
+                                 tabletop_failures_test.cpp
+                                 mobile_reach_test.cpp)
   target_link_libraries(btgc_sense_test PRIVATE btgc_sense btgc_check btgc_plan doctest::doctest)
   target_compile_definitions(btgc_sense_test PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
   doctest_discover_tests(btgc_sense_test TEST_PREFIX "sense: ")

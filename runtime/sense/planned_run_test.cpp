@@ -84,6 +84,20 @@ TEST_CASE("every goal of Storage runs to success in simulation") {
   }
 }
 
+// Tidy Home: the Fetch drives between the tables, the wall cabinet and the fridge, opens and
+// closes doors and puts things away (61-76 s simulated for easy and hard).
+TEST_CASE("every goal of Tidy Home runs to success in simulation") {
+  Example home("tidy_home.btg");
+  for (const model::Task& task : home.set->tasks) {
+    const std::string name = home.domain->nameOf(task.name);
+    CAPTURE(name);
+    const PlannedRun run = runPlanned(home, name);
+    CHECK(run.result.status == bt::NodeStatus::Success);
+    CHECK(run.unmet == "");
+    MESSAGE("TidyHome." << name << ": " << run.result.time << " s simulated");
+  }
+}
+
 TEST_CASE("a lego inside the bin rides along when two arms carry the bin onto the board") {
   Example storage("storage.btg");
   const sim::BodyIndex lego = storage.body("left_lego"), bin = storage.body("center_big_box");

@@ -33,6 +33,15 @@ struct SenseTolerances {
   double reach_max = 0.78;      // m: ...within which an object is in reach
   double reach_height = 0.60;   // m: |height of x above the base| for in_reach
   double near_distance = 0.15;  // m: horizontal distance between centres for near(x, y)
+  // in_reach for a robot on a mobile base (docs/worlds.md, "Mobile base"): the base stands
+  // still and x's centre lies ahead of it, in the annulus and height band the arm works in.
+  double mobile_reach_min = 0.30;      // m: the base's footprint radius
+  double mobile_reach_max = 0.80;      // m: horizontally from the base's centre
+  double mobile_reach_low = -0.10;     // m: height of x above the base's origin, from ...
+  double mobile_reach_high = 1.40;     // m: ... to
+  double mobile_reach_bearing = 1.05;  // rad (60°) either side of the heading
+  double base_rest_speed = 0.05;       // m/s: a base moving faster reaches nothing
+  double base_rest_turn = 0.10;        // rad/s
 };
 
 class RealizeContext;  // realize.h

@@ -2,6 +2,10 @@
 // value (then it only pins what it relied on), and otherwise moves free bodies.
 #include "runtime/sense/standard_realizers.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/arm/base_primitives.h"
 #include "runtime/sense/geometry.h"
 
 namespace btgc::sense {
@@ -138,10 +142,48 @@ bool realizeNothingOn(RealizeContext& ctx, const SenseArgs& args, bool value) {
   return true;
 }
 
+// A mobile robot is put where navigate would take it: at a stand-off pose in front of x, facing
+// it, the torso at the height for working there (x in reach); or turned about on the spot (x
+// behind it: out of reach). Only a fixture or a pinned object is reached this way; a free object
+// moves as for a fixed robot.
+bool placeMobileBase(RealizeContext& ctx, BodyIndex r, BodyIndex x, bool value) {
+  sim::World& w = ctx.world();
+  if (ctx.pinned(r))
+    return ctx.fail(quoted(w, r) + " would have to drive, but another literal fixed where it is");
+  const sim::PlanarPose was = w.basePlanarPose(r);
+  if (value) {
+    std::string reason;
+    const auto pose = arm::standOffPose(w, r, x, arm::BaseMotionOptions{}, &reason);
+    if (!pose) return ctx.fail(quoted(w, r) + " cannot be put in reach of " + quoted(w, x) + ": " + reason);
+    w.setBasePose(r, *pose);
+    const auto torso = arm::torsoJoint(w, r);
+    const auto height = arm::torsoHeightFor(w, r, x);
+    if (torso && height) {
+      Eigen::VectorXd q = w.q(r);
+      q[*torso] = *height;  // clamped into its range by the World
+      w.setJointPositions(r, q);
+    }
+  } else {
+    w.setBasePose(r, sim::PlanarPose{was.x, was.y, was.yaw + M_PI});
+  }
+  if (inReach(w, r, x, ctx.tolerances()) != value) {
+    w.setBasePose(r, was);
+    return ctx.fail("no base pose puts " + quoted(w, x) + (value ? " in" : " out of") +
+                    " reach of " + quoted(w, r));
+  }
+  ctx.pin(r);
+  return true;
+}
+
 bool realizeInReach(RealizeContext& ctx, const SenseArgs& args, bool value) {
   sim::World& w = ctx.world();
   const BodyIndex r = args[0], x = args[1];
-  if (inReach(w, r, x, ctx.tolerances()) == value) return true;
+  if (inReach(w, r, x, ctx.tolerances()) == value) {
+    if (w.hasMobileBase(r)) ctx.pin(r);  // where it stands is what makes this hold
+    return true;
+  }
+  if (w.hasMobileBase(r) && (w.role(x) != model::BodyRole::Object || ctx.pinned(x)))
+    return placeMobileBase(ctx, r, x, value);
   if (!movable(ctx, x, value ? "into reach" : "out of reach")) return false;
   const Eigen::Vector3d base = w.basePose(r).translation();
   const SenseTolerances& tol = ctx.tolerances();

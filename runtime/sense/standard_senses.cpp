@@ -42,8 +42,22 @@ bool nothingOn(const sim::World& world, BodyIndex s, const SenseTolerances& tol)
 }
 
 // x is in reach of r: x's centre lies in a horizontal annulus [reach_min, reach_max] around r's
-// base, at most reach_height above or below it.
+// base, at most reach_height above or below it. For a mobile base: the base stands still and x
+// lies ahead of it, within the mobile annulus and height band.
 bool inReach(const sim::World& world, BodyIndex r, BodyIndex x, const SenseTolerances& tol) {
+  if (world.hasMobileBase(r)) {
+    const sim::PlanarPose v = world.basePlanarVelocity(r);
+    if (std::hypot(v.x, v.y) > tol.base_rest_speed || std::abs(v.yaw) > tol.base_rest_turn)
+      return false;
+    const sim::PlanarPose base = world.basePlanarPose(r);
+    const Eigen::Vector3d p = world.pose(x).translation();
+    const double dx = p.x() - base.x, dy = p.y() - base.y, d = std::hypot(dx, dy);
+    const double bearing = std::remainder(std::atan2(dy, dx) - base.yaw, 2 * M_PI);
+    const double h = p.z() - world.basePose(r).translation().z();
+    return d >= tol.mobile_reach_min && d <= tol.mobile_reach_max &&
+           std::abs(bearing) <= tol.mobile_reach_bearing && h >= tol.mobile_reach_low &&
+           h <= tol.mobile_reach_high;
+  }
   const Eigen::Vector3d base = world.basePose(r).translation();
   const Eigen::Vector3d p = world.pose(x).translation();
   const double d = horizontalDistance(base, p);

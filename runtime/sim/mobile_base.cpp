@@ -24,8 +24,8 @@ constexpr double kHalfTrack = 0.37476 / 2;  // m
 constexpr double kDriveForce = 2 * kWheelTorque / kWheelRadius;                // 292.6 N
 constexpr double kTurnTorque = 2 * (kWheelTorque / kWheelRadius) * kHalfTrack;  // 54.8 N·m
 // The PD saturates the drive force at this error, and the turning torque at this one.
-constexpr double kSaturationDistance = 0.02;  // m
-constexpr double kSaturationAngle = 0.05;     // rad
+constexpr double kSaturationDistance = 0.01;  // m
+constexpr double kSaturationAngle = 0.01;     // rad
 
 double wrapAngle(double a) { return std::remainder(a, 2 * SimTK::Pi); }
 

@@ -275,6 +275,23 @@ std::vector<Contact> World::contacts(BodyIndex object, double tolerance) const {
   return out;
 }
 
+std::vector<World::Solid> World::solids() const {
+  std::vector<Solid> out;
+  for (const ContactSolid& solid : impl_->solids) {
+    if (solid.volume == ContactSolid::Volume::HalfSpace) continue;
+    Solid s;
+    s.body = solid.body;
+    s.sphere = solid.volume == ContactSolid::Volume::Sphere;
+    s.pose = toEigen(solid.mobod == SimTK::GroundIndex
+                         ? solid.X_BS
+                         : impl_->matter.getMobilizedBody(solid.mobod).getBodyTransform(
+                               impl_->state()) * solid.X_BS);
+    s.half_extents = toEigen(solid.half_extents);
+    out.push_back(s);
+  }
+  return out;
+}
+
 // ---------- scenario set-up
 
 void World::setObjectPose(BodyIndex object, const Eigen::Isometry3d& pose) {

@@ -181,6 +181,16 @@ class World {
   std::optional<BodyIndex> holder(BodyIndex object) const;
   // Contacts of an object with everything else (points within `tolerance` of touching count).
   std::vector<Contact> contacts(BodyIndex object, double tolerance = 0.5e-3) const;
+  // The solids contact is computed with, where they are now (for the arm layer's collision
+  // watch): each object's box, sphere or cylinder (as its bounding box, as contact treats it),
+  // each fixture box and each collision box of an articulated fixture's links. Not the floor.
+  struct Solid {
+    BodyIndex body = 0;
+    bool sphere = false;  // else a box
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // centre and axes, world frame
+    Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // a sphere: its radius in x
+  };
+  std::vector<Solid> solids() const;
 
   // ---- scenario set-up (teleports: no dynamics; call between runs or before one starts)
   void setObjectPose(BodyIndex object, const Eigen::Isometry3d& pose);  // zero velocity; unwelds
