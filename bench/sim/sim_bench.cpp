@@ -3,7 +3,7 @@
 //   2. the same table and blocks (plus a 3-block stack) with no robot, at rest,
 //   3. one scripted pick-and-place trial: pick block a, put it on block b, with the assisted grasp,
 //   4. the household worlds: a cabinet door pulled by its handle, two Pandas lifting a crate,
-//      a carton pouring into a cup.
+//      a carton pouring into a cup, and the Fetch driving to a table and reaching over it.
 // The target is >= 10x real time, so that grounding can afford hundreds of trials.
 #include <chrono>
 #include <cmath>
@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "runtime/arm/arm_run_context.h"
+#include "runtime/arm/base_primitives.h"
+#include "runtime/arm/motion_primitives.h"
 #include "runtime/sim/test_scenes.h"
 
 namespace {
@@ -198,6 +201,38 @@ int main() {
     char note[120];
     std::snprintf(note, sizeof note, "cup %.0f %% full", 100 * w->liquidVolume(cup) / w->liquidCapacity(cup));
     report("pouring: a carton over a cup", *w, t, note);
+  }
+  {
+    // The Fetch (stdlib/robots/fetch.urdf) drives 2.2 m from one table to another (navigate:
+    // turn, drive, turn, the torso rising) and reaches down over the second table, through the
+    // arm layer. For comparison with the Panda scenes above (issue 5: within a few times).
+    SceneBuilder b;
+    BodyIndex fetch = b.fetch("fetch", {0.35, 0, 0});
+    b.fixtureBox("table", {0.6, 0.6, 0.04}, {1.0, 0, 0.70});
+    BodyIndex other = b.fixtureBox("other_table", {0.6, 0.6, 0.04}, {1.0, 2.2, 0.70});
+    b.block("book", {0.95, -0.12, 0.735}, 0.3, 0.03);
+    auto w = testing::buildWorld(b);
+    btgc::arm::ArmRunContext context;
+    auto run = [&](btgc::arm::PrimitiveStep& step) {
+      auto status = step.start(*w, context);
+      while (status == btgc::arm::StepStatus::Running) {
+        w->advance(kControlTick);
+        status = step.tick(*w, kControlTick);
+      }
+      return status;
+    };
+    auto drive = btgc::arm::makeNavigate(fetch, other);
+    auto reach = btgc::arm::makeReach(fetch, Eigen::Vector3d(1.0, 2.1, 0.85), 0);
+    btgc::arm::StepStatus driven = btgc::arm::StepStatus::Failure, reached = driven;
+    Timing t = timed(*w, [&] {
+      driven = run(*drive);
+      reached = run(*reach);
+    });
+    char note[120];
+    std::snprintf(note, sizeof note, "navigate %s in %.1f s, reach %s",
+                  btgc::arm::stepStatusName(driven), drive->outcome().duration,
+                  btgc::arm::stepStatusName(reached));
+    report("Fetch: navigate 2.2 m to a table, reach", *w, t, note);
   }
   {
     // What a grounding trial pays before it starts: building a world, or restoring a snapshot.
