@@ -2,6 +2,8 @@
 //   1. the Blocks tabletop (Panda, table, 4 blocks) with the arm moving between setpoints,
 //   2. the same table and blocks (plus a 3-block stack) with no robot, at rest,
 //   3. one scripted pick-and-place trial: pick block a, put it on block b, with the assisted grasp,
+//      once with scripted joint motions and once through the arm layer's primitives (with the
+//      collision watch), and what one collision check costs,
 //   4. the household worlds: a cabinet door pulled by its handle, two Pandas lifting a crate,
 //      a carton pouring into a cup, and the Fetch driving to a table and reaching over it.
 // The target is >= 10x real time, so that grounding can afford hundreds of trials.
@@ -15,6 +17,8 @@
 
 #include "runtime/arm/arm_run_context.h"
 #include "runtime/arm/base_primitives.h"
+#include "runtime/arm/collision_watch.h"
+#include "runtime/arm/keypoints.h"
 #include "runtime/arm/motion_primitives.h"
 #include "runtime/sim/test_scenes.h"
 
@@ -78,7 +82,11 @@ int main() {
   std::printf("%-42s %6s %7s %7s %8s %8s %6s %6s\n", "scene", "sim s", "wall s", "cpu s",
               "RTF wall", "RTF cpu", "steps", "tried");
 
-  for (double accuracy : {1e-3, 1e-2}) {
+  const double default_accuracy = btgc::sim::WorldOptions{}.accuracy;
+  std::vector<double> accuracies{default_accuracy};
+  for (double other : {1e-3, 1e-2})
+    if (other != default_accuracy) accuracies.push_back(other);
+  for (double accuracy : accuracies) {
     btgc::sim::WorldOptions options;
     options.accuracy = accuracy;
     auto w = testing::buildWorld(blocksScene(true), options);
@@ -91,9 +99,9 @@ int main() {
       for (int cycle = 0; cycle < 4; ++cycle)
         for (const Eigen::VectorXd& q : poses) move(*w, panda, q, 1.0);
     });
-    report(accuracy < 5e-3 ? "tabletop: Panda moving, 4 blocks"
-                           : "  the same at accuracy 1e-2",
-           *w, t);
+    char label[64];
+    std::snprintf(label, sizeof label, "  the same at accuracy %g", accuracy);
+    report(accuracy == default_accuracy ? "tabletop: Panda moving, 4 blocks" : label, *w, t);
   }
 
   {
@@ -128,6 +136,56 @@ int main() {
     std::snprintf(note, sizeof note, "a ends at (%.3f, %.3f, %.3f), %s b", end.x(), end.y(),
                   end.z(), on_b ? "resting on" : "NOT on");
     report("pick a, place on b (one trial)", *w, t, note);
+  }
+  {
+    // The same trial through the arm layer's primitives (IK, planned lines, the collision watch
+    // after every control tick), as a grounding trial runs it.
+    auto w = testing::buildWorld(blocksScene(true));
+    BodyIndex panda = *w->findBody("panda"), a = *w->findBody("a"), b = *w->findBody("b");
+    w->setJointPositions(panda, testing::readyPose());
+    SceneBuilder scene = blocksScene(true);
+    const btgc::arm::EvaluationContext keypoints{*w, scene.domain, scene.scene};
+    btgc::arm::ArmRunContext context;
+    std::string failed;
+    auto step = [&](std::unique_ptr<btgc::arm::PrimitiveStep> s) {
+      if (!failed.empty()) return;
+      btgc::arm::StepStatus status = s->start(*w, context);
+      while (status == btgc::arm::StepStatus::Running) {
+        w->advance(kControlTick);
+        status = s->tick(*w, kControlTick);
+      }
+      if (status == btgc::arm::StepStatus::Failure) failed = s->outcome().reason;
+    };
+    std::string error;
+    Timing t = timed(*w, [&] {
+      using namespace btgc::arm;
+      const Eigen::Vector3d grasp = *keypoint(keypoints, a, "grasp", &error);
+      step(makeOpen(panda));
+      step(makeReach(panda, above(grasp, 0.1), 0));
+      step(makeReach(panda, grasp, 0));
+      step(makeClose(panda));
+      step(makeLift(panda, 0.1));
+      const Eigen::Vector3d place = *placePoint(keypoints, a, b, &error);
+      step(makeReach(panda, above(place, 0.1), 0));
+      step(makeReach(panda, above(place, 0.005), 0));
+      step(makeOpen(panda));
+      step(makeRetreat(panda, 0.1));
+    });
+    bool on_b = false;
+    for (const btgc::sim::Contact& c : w->contacts(a)) on_b = on_b || c.other == b;
+    report("  the same through the primitives", *w, t,
+           failed.empty() ? (on_b ? "resting on b" : "NOT on b") : "FAILED: " + failed);
+
+    // What the collision watch costs: checks of the hand over the blocks.
+    btgc::arm::CollisionWatch watch(*w, panda, std::nullopt);
+    const int checks = 20000;
+    int hits = 0;
+    std::clock_t cpu_start = std::clock();
+    for (int i = 0; i < checks; ++i) hits += watch.check(*w).has_value();
+    double per_check = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / checks;
+    std::printf("  collision watch: %.1f us per check (%d hits), %.1f %% of the trial's CPU at one "
+                "check per 10 ms\n",
+                per_check * 1e6, hits, 100 * per_check * (t.simulated / kControlTick) / t.cpu);
   }
   // ---- the household worlds (docs/worlds.md)
   {

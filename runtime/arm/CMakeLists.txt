@@ -15,10 +15,11 @@ if(TARGET btgc_sim)
   add_library(btgc_arm STATIC
     arm_run_context.cpp keypoints.cpp primitive.cpp motion_primitives.cpp fixture_primitives.cpp
     base_primitives.cpp
-    dual_arm_primitives.cpp policy_runner.cpp)
-  target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model)
+    dual_arm_primitives.cpp policy_runner.cpp collision_watch.cpp)
+  target_link_libraries(btgc_arm PUBLIC btgc_arm_kinematics btgc_sim btgc_model
+                                 PRIVATE urdfdom::urdfdom_model)
   list(APPEND arm_tests keypoints_test.cpp motion_primitives_test.cpp primitive_test.cpp
-                        arm_run_context_test.cpp)
+                        arm_run_context_test.cpp collision_watch_test.cpp)
   list(APPEND arm_test_libs btgc_arm)
   list(APPEND arm_tests base_primitives_test.cpp)
   # Scenes are built in code with the simulation's own test helper (runtime/sim/test_scenes.h);

@@ -1,7 +1,7 @@
 // Private to runtime/arm: the base of every step that moves the hand along a planned joint
 // trajectory (reach, lift, retreat, and the fixture motions swing, pull, push, press). It plans at
-// start, tracks the trajectory, fails when the arm is blocked or a held object is lost, and
-// succeeds on arrival.
+// start, tracks the trajectory, fails when the arm is blocked, a held object is lost or the hand or
+// the arm runs into something (runtime/arm/collision_watch.h), and succeeds on arrival.
 #pragma once
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "runtime/arm/arm_run_context.h"
+#include "runtime/arm/collision_watch.h"
 #include "runtime/arm/primitive.h"
 
 namespace btgc::arm {
@@ -50,6 +51,9 @@ class HandMotion : public PrimitiveStep {
     outcome_.target = target_.translation();
     trajectory_ = std::move(plan.trajectory);
     held_ = world.heldObject(robot_);
+    CollisionTolerances watched;
+    watched.fixtures = plan.straight_line;  // see collision_watch.h: joint-space moves
+    watch_.emplace(world, robot_, outcome_.target, watched);
     command(world, 0);
     return StepStatus::Running;
   }
@@ -61,6 +65,10 @@ class HandMotion : public PrimitiveStep {
     if (held_ && world.heldObject(robot_) != held_)
       return finish(StepStatus::Failure,
                     what_ + std::string(": dropped '") + world.name(*held_) + "'");
+    if (const std::optional<Collision> hit = watch_->check(world)) {
+      holdHere(world);
+      return finish(StepStatus::Failure, what_ + std::string(": ") + hit->describe(world));
+    }
     const JointVector q = world.q(robot_);
     const JointVector lag = (q - world.setpoint(robot_).q).cwiseAbs();
     int worst;
@@ -126,6 +134,7 @@ class HandMotion : public PrimitiveStep {
   JointTrajectory trajectory_;
   Eigen::Isometry3d target_ = Eigen::Isometry3d::Identity();
   std::optional<sim::BodyIndex> held_;
+  std::optional<CollisionWatch> watch_;
   double elapsed_ = 0;
 };
 

@@ -14,14 +14,18 @@ double clamp(double value, double limit) { return std::clamp(value, -limit, limi
 }  // namespace
 
 void refreshControlGains(const World::Impl& world, const SimTK::State& state, RobotInstance& robot) {
-  SimTK::Matrix M;
-  world.matter.calcM(state, M);
+  // Only the arm's diagonal entries of M are needed: one M·e_u product per joint costs a tree
+  // pass each, where the whole of M (calcM) costs one per mobility of the world, objects and all.
+  SimTK::Vector unit(state.getNU(), 0.0), column;
   std::size_t n = robot.arm_mobods.size();
   robot.control.kp.resize(n);
   robot.control.kd.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     int u = robot.arm_u[i];
-    double inertia = std::max(M(u, u), 1e-4);
+    unit[u] = 1;
+    world.matter.multiplyByM(state, unit, column);
+    unit[u] = 0;
+    double inertia = std::max(column[u], 1e-4);
     robot.control.kp[i] = robot.limits[i].max_effort / kSaturationError;
     robot.control.kd[i] = 2 * std::sqrt(robot.control.kp[i] * inertia);
   }

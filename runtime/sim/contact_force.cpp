@@ -136,7 +136,15 @@ std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& sol
                                             std::vector<SimTK::Transform>* poses) {
   std::vector<ContactPoint> points;
   std::vector<SimTK::Transform> local;
-  std::vector<SimTK::Transform>& X_GS = poses ? *poses : local;
+  findContactPoints(solids, matter, state, tolerance, points, poses ? *poses : local);
+  return points;
+}
+
+void findContactPoints(const std::vector<ContactSolid>& solids,
+                       const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+                       double tolerance, std::vector<ContactPoint>& points,
+                       std::vector<SimTK::Transform>& X_GS) {
+  points.clear();
   X_GS.resize(solids.size());
   for (std::size_t i = 0; i < solids.size(); ++i)
     X_GS[i] = solids[i].mobod == SimTK::GroundIndex
@@ -184,7 +192,6 @@ std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& sol
       }
     }
   }
-  return points;
 }
 
 void ContactForce::realizeTopology(SimTK::State& state) const {
@@ -213,7 +220,8 @@ void ContactForce::calcForce(const SimTK::State& state,
 
   const ContactParameters& p = parameters_;
   std::vector<SimTK::Transform>& X_GS = poses_;
-  std::vector<ContactPoint> points = findContactPoints(solids_, matter_, state, 0, &X_GS);
+  std::vector<ContactPoint>& points = points_;
+  findContactPoints(solids_, matter_, state, 0, points, X_GS);
   // Velocities of the solids' bodies (ground frame, about each body origin), fetched once.
   std::vector<SimTK::SpatialVec>& V_GB = velocities_;
   std::vector<SimTK::Vec3>& origin = origins_;
@@ -252,8 +260,11 @@ void ContactForce::calcForce(const SimTK::State& state,
     // Stiction anchor: where this point first touched, fixed in the target solid.
     const SimTK::Transform& X_GT = X_GS[c.target_solid];
     std::uint64_t key = anchorKey(c);
-    auto found = anchors.find(key);
-    SimTK::Vec3 anchor = found != anchors.end() ? X_GT * found->second : c.point;
+    auto found = std::lower_bound(
+        anchors.begin(), anchors.end(), key,
+        [](const std::pair<std::uint64_t, SimTK::Vec3>& a, std::uint64_t k) { return a.first < k; });
+    SimTK::Vec3 anchor =
+        found != anchors.end() && found->first == key ? X_GT * found->second : c.point;
     SimTK::Vec3 d = c.point - anchor;
     d -= (~d * n) * n;
     SimTK::Vec3 vt = v_rel - vn * n;
@@ -263,7 +274,7 @@ void ContactForce::calcForce(const SimTK::State& state,
       ft *= cap / magnitude;
       anchor = c.point + ft / k;  // the anchor slides along with the point
     }
-    next.emplace_hint(next.end(), key, ~X_GT * anchor);
+    next.emplace_back(key, ~X_GT * anchor);  // keys increase: `next` stays sorted
 
     SimTK::Vec3 f = fn * n + ft;
     apply(c.probe_solid, c.point, f);

@@ -9,7 +9,7 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
+#include <utility>
 #include <vector>
 
 #include "runtime/sim/world_impl.h"
@@ -36,6 +36,12 @@ std::vector<ContactPoint> findContactPoints(const std::vector<ContactSolid>& sol
                                             const SimTK::SimbodyMatterSubsystem& matter,
                                             const SimTK::State& state, double tolerance,
                                             std::vector<SimTK::Transform>* X_GS = nullptr);
+// The same into `points` (cleared first), for the force: evaluated at every step, it reuses the
+// caller's storage instead of allocating. Points come ordered by (probe solid, target, probe).
+void findContactPoints(const std::vector<ContactSolid>& solids,
+                       const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+                       double tolerance, std::vector<ContactPoint>& points,
+                       std::vector<SimTK::Transform>& X_GS);
 
 struct ContactParameters {
   double stiffness = 2e4;            // N/m per point
@@ -48,7 +54,9 @@ struct ContactParameters {
 
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
-  using Anchors = std::map<std::uint64_t, SimTK::Vec3>;  // key -> anchor in the target's frame
+  // (key, anchor in the target's frame), sorted by key: the contact points come in key order,
+  // so a vector is rebuilt at every evaluation without allocating and searched by bisection.
+  using Anchors = std::vector<std::pair<std::uint64_t, SimTK::Vec3>>;
 
   ContactForce(const std::vector<ContactSolid>& solids, const SimTK::SimbodyMatterSubsystem& matter,
                const SimTK::GeneralForceSubsystem& forces, const ContactParameters& parameters)
@@ -71,6 +79,7 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex anchors_index_;
   // Scratch space reused by every evaluation.
   mutable std::vector<SimTK::Transform> poses_;
+  mutable std::vector<ContactPoint> points_;
   mutable std::vector<SimTK::SpatialVec> velocities_;
   mutable std::vector<SimTK::Vec3> origins_;
   mutable std::vector<char> fetched_;
