@@ -43,31 +43,38 @@ std::optional<Pattern> patternOf(const Atom& atom, const std::vector<ObjectIndex
 
 LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
                  const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant) {
+  return lift(domain, schema, space, record, relevant, record.binding);
+}
+
+LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
+                 const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant,
+                 const std::vector<ObjectIndex>& binding) {
   const model::TaskSet& set = domain.task_sets.at(record.task_set);
   LiftedTrial out;
   out.record = &record;
+  out.binding = binding;
   out.start.assign(space.literals.size(), false);
   out.end.assign(space.literals.size(), false);
   const TrialResult& r = record.result;
   for (std::size_t i = 0; i < space.literals.size(); ++i) {
-    std::optional<Atom> atom = groundLiteral(space.literals[i], record.binding, domain, set);
+    std::optional<Atom> atom = groundLiteral(space.literals[i], binding, domain, set);
     if (!atom) continue;
     out.start[i] = r.start.holds(*atom);
     out.end[i] = r.end.holds(*atom);
   }
   auto observe = [&](const Atom& a) { return relevant(record.task_set, a); };
   auto unbound = [&](const Atom& a) {
-    return !liftAtom(a, record.binding, domain, schema).has_value();
+    return !liftAtom(a, binding, domain, schema).has_value();
   };
   for (const Atom& a : r.end.atoms())
     if (observe(a) && !r.start.holds(a) && unbound(a))
-      if (auto p = patternOf(a, record.binding, domain, schema)) {
+      if (auto p = patternOf(a, binding, domain, schema)) {
         out.unbound_added.push_back(*p);
         out.unbound_added_atoms.push_back(a);
       }
   for (const Atom& a : r.start.atoms())
     if (observe(a) && !r.end.holds(a) && unbound(a))
-      if (auto p = patternOf(a, record.binding, domain, schema)) {
+      if (auto p = patternOf(a, binding, domain, schema)) {
         out.unbound_deleted.push_back(*p);
         out.unbound_deleted_atoms.push_back(a);
       }

@@ -35,6 +35,9 @@ using Relevance = std::function<bool(std::uint32_t task_set, const Atom& atom)>;
 
 struct LiftedTrial {
   const TrialRecord* record = nullptr;
+  // The binding the view is lifted under: the trial's own, except for parameters the policy is
+  // not given (free parameters), which GroundingContext::lifted may re-bind (see there).
+  std::vector<model::ObjectIndex> binding;
   std::vector<bool> start, end;          // per LiteralSpace::literals
   std::vector<Pattern> unbound_added;    // atoms made true that name an unbound object, lifted
   std::vector<Pattern> unbound_deleted;  // the same for atoms made false
@@ -48,6 +51,10 @@ struct LiftedTrial {
 
 LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
                  const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant);
+// The same under another binding of the schema's parameters (one object per parameter).
+LiftedTrial lift(const model::Domain& domain, const model::ActionSchema& schema,
+                 const LiteralSpace& space, const TrialRecord& record, const Relevance& relevant,
+                 const std::vector<model::ObjectIndex>& binding);
 
 // Index of a literal in the space, or nullopt.
 std::optional<std::size_t> indexOf(const LiteralSpace& space, const model::Literal& literal);

@@ -10,6 +10,7 @@
 
 #include "compiler/ground/cache.h"
 #include "compiler/ground/completeness.h"
+#include "compiler/ground/consistency.h"
 #include "compiler/ground/grounding_context.h"
 #include "compiler/ground/llm_proposer.h"
 #include "compiler/ground/proposer.h"
@@ -162,6 +163,39 @@ void storeInCache(GroundingContext& ctx, VerifiedCache* cache, std::uint32_t sch
   cache->put(s.cache_key, ctx.domain, s.schema, a);
 }
 
+// --trace: one line per trial of a verification, so that a rejected model can be read trial by
+// trial (what held at the start, what the policy changed, what the model expected).
+void traceTrials(const GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
+                 const VerificationOutcome& outcome) {
+  if (!ctx.trace_sink) return;
+  const SchemaState& s = ctx.schemas[schema];
+  for (std::size_t id : outcome.trials) {
+    const TrialRecord& r = ctx.log[id];
+    const model::TaskSet& set = ctx.domain.task_sets[r.task_set];
+    std::string line = "  trial " + std::to_string(id) + " (";
+    for (std::size_t i = 0; i < r.binding.size(); ++i)
+      line += (i ? ", " : "") + ctx.domain.nameOf(set.objects[r.binding[i]].name);
+    line += "): ";
+    if (!r.result.realized) {
+      ctx.trace(line + "not set up: " +
+                (r.result.problems.empty() ? std::string("?") : r.result.problems.front()));
+      continue;
+    }
+    TrialVerdict v = judge(ctx.domain, s.schema.decl, model, r, ctx.relevance());
+    line += v.consistent ? "consistent" : v.applicable ? "INCONSISTENT" : "not applicable";
+    if (!r.result.policy_succeeded) line += " (policy failed: " + r.result.failure_reason + ")";
+    line += "; start " + stateText(ctx.domain, set, ctx.relevantPart(r.task_set, r.result.start));
+    std::string changes;
+    for (const Atom& a : r.result.end.atoms())
+      if (!r.result.start.holds(a) && ctx.relevant(r.task_set, a))
+        changes += (changes.empty() ? "" : ", ") + ("+" + atomText(ctx.domain, set, a));
+    for (const Atom& a : r.result.start.atoms())
+      if (!r.result.end.holds(a) && ctx.relevant(r.task_set, a))
+        changes += (changes.empty() ? "" : ", ") + ("-" + atomText(ctx.domain, set, a));
+    ctx.trace(line + "; changed " + (changes.empty() ? "nothing" : changes));
+  }
+}
+
 // Phase 2 and 3 for every candidate: policy sampling, and refinement when it fails.
 void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCache* cache) {
   for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i) {
@@ -176,6 +210,7 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       VerificationOutcome out = verify(ctx, i, m);
       ctx.trace("verify " + s.schema.name(ctx.domain) + ": " + ctx.text(i, m) + " -> " +
                 (out.verified ? "verified" : "rejected: " + out.why));
+      traceTrials(ctx, i, m, out);
       if (out.verified) {
         std::optional<Verified> previous = s.verified;
         s.verified = Verified{m, out.policy, out.hyperparameters, false};

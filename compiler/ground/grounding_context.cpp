@@ -231,6 +231,48 @@ std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& pla
   return ids;
 }
 
+std::vector<ObjectIndex> GroundingContext::relatedBinding(std::uint32_t schema,
+                                                          const TrialRecord& r) const {
+  const SchemaState& s = schemas.at(schema);
+  const model::ActionSchema& decl = s.schema.decl;
+  std::vector<ObjectIndex> binding = r.binding;
+  std::optional<std::vector<std::uint32_t>> given =
+      domain.policyArguments(decl, domain.policies.at(r.policy));
+  if (!given) return binding;
+  const model::TaskSet& set = taskSet(r.task_set);
+  for (std::uint32_t p = 0; p < binding.size() && p < decl.params.size(); ++p) {
+    if (std::find(given->begin(), given->end(), p) != given->end()) continue;
+    if (!decl.params[p].type.is_object) continue;
+    // How strongly the start relates the object bound to p to the others: a true literal that
+    // joins p to another parameter counts 2, one over p alone 1.
+    auto relatedness = [&](const std::vector<ObjectIndex>& b) {
+      std::size_t score = 0;
+      for (const Literal& lit : s.space.literals) {
+        bool mentions = false, joins = false;
+        for (const model::Term& t : lit.args)
+          if (t.kind == model::Term::Kind::Param) (t.param == p ? mentions : joins) = true;
+        if (!mentions) continue;
+        std::optional<Atom> atom = groundLiteral(lit, b, domain, set);
+        if (atom && r.result.start.holds(*atom)) score += joins ? 2 : 1;
+      }
+      return score;
+    };
+    std::size_t best = relatedness(binding);
+    std::vector<ObjectIndex> candidate = binding;
+    for (ObjectIndex o = 0; o < set.objects.size(); ++o) {
+      if (std::find(binding.begin(), binding.end(), o) != binding.end()) continue;
+      if (!domain.isSubtype(set.objects[o].type, decl.params[p].type.object_type)) continue;
+      candidate[p] = o;
+      std::size_t score = relatedness(candidate);
+      if (score > best) {
+        best = score;
+        binding[p] = o;
+      }
+    }
+  }
+  return binding;
+}
+
 std::vector<LiftedTrial> GroundingContext::lifted(std::uint32_t schema,
                                                   model::PolicyId policy) const {
   const SchemaState& s = schemas.at(schema);
@@ -239,7 +281,7 @@ std::vector<LiftedTrial> GroundingContext::lifted(std::uint32_t schema,
     const TrialRecord& r = log[id];
     if (policy != model::kNone && r.policy != policy) continue;
     if (!r.result.realized || r.policy == model::kNone) continue;
-    out.push_back(lift(domain, s.schema.decl, s.space, r, relevance()));
+    out.push_back(lift(domain, s.schema.decl, s.space, r, relevance(), relatedBinding(schema, r)));
   }
   return out;
 }

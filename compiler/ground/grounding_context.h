@@ -111,7 +111,12 @@ class GroundingContext {
   // Runs the plans (in parallel), records them in the log and returns their ids in order.
   // Updates the vocabulary and the pool with what the trials sensed.
   std::vector<std::size_t> run(const std::vector<TrialPlan>& plans);
-  // Lifted views of a schema's trials (optionally only those of one policy).
+  // Lifted views of a schema's trials (optionally only those of one policy). A parameter the
+  // policy is not given (Pour's surface s, a parameter added by extension) cannot influence the
+  // trial, so its evidence holds under any value of it: the view binds such a parameter to the
+  // object the start relates most to the other parameters (dst's support), which is the value
+  // a model over it can speak of. The trial's own binding stays in the log.
+  std::vector<model::ObjectIndex> relatedBinding(std::uint32_t schema, const TrialRecord& r) const;
   std::vector<LiftedTrial> lifted(std::uint32_t schema,
                                   model::PolicyId policy = model::kNone) const;
   // Records a proposal; false when the same model was rejected before, or is the schema's

@@ -141,11 +141,11 @@ bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
     }
     // A wildcard delete: no matching atom may be true at the end unless the model adds it.
     for (const Atom& a : r.result.end.atoms()) {
-      if (!matches(lit, a, r.binding, domain, set)) continue;
+      if (!matches(lit, a, trial.binding, domain, set)) continue;
       if (relevant && !relevant(r.task_set, a)) continue;
       bool added = false;
       for (const Literal& add : model.add) {
-        std::optional<Atom> g = groundLiteral(add, r.binding, domain, set);
+        std::optional<Atom> g = groundLiteral(add, trial.binding, domain, set);
         added = added || (g && *g == a);
       }
       if (!added) return false;
@@ -296,13 +296,14 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   auto kept = [&](const Pattern& p) {
     for (std::size_t f : best->focus) {
       const TrialRecord& r = *trials[f].record;
+      const std::vector<model::ObjectIndex>& binding = trials[f].binding;
       const model::TaskSet& set = domain.task_sets.at(r.task_set);
       for (const Atom& a : r.result.end.atoms()) {
-        if (!matches(p, a, r.binding, domain, set)) continue;
+        if (!matches(p, a, binding, domain, set)) continue;
         if (options.relevant && !options.relevant(r.task_set, a)) continue;
         bool added = false;
         for (const Literal& l : out.model->add) {
-          std::optional<Atom> g = groundLiteral(l, r.binding, domain, set);
+          std::optional<Atom> g = groundLiteral(l, binding, domain, set);
           added = added || (g && *g == a);
         }
         if (!added) return true;

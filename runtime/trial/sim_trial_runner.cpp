@@ -108,6 +108,35 @@ class Arranger {
     }
   }
 
+  // Object states the arrangement does not decide — a vessel's level, a door, a switch, heat —
+  // at random as well, so that a precondition on them (IsFull(src)) can show up: each atom of a
+  // one-argument sensed predicate that `wanted` leaves open is made true with probability 1/2,
+  // in random order (a later level of the same vessel overrides an earlier one). The wanted
+  // literals are realized afterwards and win.
+  void randomizeStates(const sense::PredicateSensor& sensor,
+                       const std::vector<GroundLiteral>& wanted) {
+    std::set<std::pair<PredicateId, ObjectIndex>> fixed;
+    for (const GroundLiteral& l : wanted)
+      if (l.args.size() == 1) fixed.insert({l.predicate, l.args[0]});
+    std::vector<sense::SenseCall> calls;
+    for (PredicateId p = 0; p < d_.predicates.size(); ++p) {
+      if (d_.predicates[p].params.size() != 1 || p == impl_.nothing_on ||
+          p == impl_.gripper_empty || p >= impl_.sensed.size() || !impl_.sensed[p])
+        continue;
+      for (ObjectIndex o = 0; o < set_.objects.size(); ++o) {
+        if (fixed.count({p, o}) || body(o) == model::kNone) continue;
+        if (!d_.isSubtype(set_.objects[o].type, d_.predicates[p].params[0].type.object_type))
+          continue;
+        std::optional<sense::SenseCall> call = sensor.call(p, {o});
+        if (call && call->sense->realize) calls.push_back(*call);
+      }
+    }
+    std::shuffle(calls.begin(), calls.end(), rng_);
+    sense::RealizeContext ctx(world_, tolerances_, rng_());
+    for (const sense::SenseCall& c : calls)
+      if (std::bernoulli_distribution(0.5)(rng_)) c.sense->realize(ctx, c.bodies, true);
+  }
+
   // Puts the objects where the arrangement says, supports before what they carry, hands last.
   // An object already resting on its support stays where the scene has it.
   bool apply(const Arrangement& a, std::string& problem) {
@@ -264,6 +293,7 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
       realized.problems = {problem};
       continue;
     }
+    if (request.randomize_others && attempt < attempts) arranger.randomizeStates(sensor, wanted);
     sense::RealizeOptions ro;
     ro.seed = rng();
     ro.settle_time = options.settle_before;
