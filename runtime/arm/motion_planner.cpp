@@ -7,8 +7,11 @@
 namespace btgc::arm {
 namespace {
 
-// A straight line slower than this is compared with the joint-space move (s).
-constexpr double kSlowLine = 5.0;
+// A straight line slower than this (s) is compared with the joint-space move, and given up for
+// it only when it is this many times slower: the lines of a tabletop arm keep their hand on a
+// known path (a joint-space move chosen at 2x swept a Panda's hand through a block).
+constexpr double kSlowLine = 20.0;
+constexpr double kSlowLineFactor = 4.0;
 
 }  // namespace
 
@@ -127,7 +130,8 @@ MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
         planCost(chain, q_start, candidate, options) < planCost(chain, q_start, plan, options))
       plan = std::move(candidate);
   }
-  if (line.ok && (!plan.ok || line.trajectory.duration() <= 2 * plan.trajectory.duration()))
+  if (line.ok &&
+      (!plan.ok || line.trajectory.duration() <= kSlowLineFactor * plan.trajectory.duration()))
     return line;
   if (plan.ok) plan.reason.clear();
   return plan;

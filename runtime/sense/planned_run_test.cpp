@@ -85,7 +85,7 @@ TEST_CASE("every goal of Storage runs to success in simulation") {
 }
 
 // Tidy Home: the Fetch drives between the tables, the wall cabinet and the fridge, opens and
-// closes doors and puts things away (61-76 s simulated for easy and hard).
+// closes doors and puts things away (68-82 s simulated for easy and hard).
 TEST_CASE("every goal of Tidy Home runs to success in simulation") {
   Example home("tidy_home.btg");
   for (const model::Task& task : home.set->tasks) {
