@@ -61,8 +61,8 @@ TabletopWorld::TabletopWorld(const model::Domain& domain, TabletopRules rules)
       if (set.scene != kNone && set.objects[o].scene_body != kNone)
         body = &domain.scenes[set.scene].bodies[set.objects[o].scene_body];
       if (!rules_.unlimited.empty()) r.unlimited[o] = rules_.unlimited.count(name) > 0;
-      else if (body) r.unlimited[o] = body->role == model::BodyRole::Fixture &&
-                                      body->shape.kind == model::Shape::Kind::Box;
+      else if (body) r.unlimited[o] = body->role == model::BodyRole::Fixture &&  // a table, a
+                                      body->shape.kind != model::Shape::Kind::Region;  // cabinet
       else r.unlimited[o] = !r.movable[o];
       if (!rules_.heavy.empty()) r.heavy[o] = rules_.heavy.count(name) > 0;
       else r.heavy[o] = r.bin[o] || (body && body->mass > 3.0);
