@@ -98,6 +98,21 @@ TEST_CASE("every goal of Tidy Home runs to success in simulation") {
   }
 }
 
+// Cook Meal: the Fetch drives between the tables, the oven, the microwave, the lamp and the
+// radio, puts food into the appliances, switches them on and serves the pie (83-117 s simulated;
+// easy ends 2.8 s inside runPlanned's 120 s limit).
+TEST_CASE("every goal of Cook Meal runs to success in simulation") {
+  Example kitchen("cook_meal.btg");
+  for (const model::Task& task : kitchen.set->tasks) {
+    const std::string name = kitchen.domain->nameOf(task.name);
+    CAPTURE(name);
+    const PlannedRun run = runPlanned(kitchen, name);
+    CHECK(run.result.status == bt::NodeStatus::Success);
+    CHECK(run.unmet == "");
+    MESSAGE("CookMeal." << name << ": " << run.result.time << " s simulated");
+  }
+}
+
 TEST_CASE("a lego inside the bin rides along when two arms carry the bin onto the board") {
   Example storage("storage.btg");
   const sim::BodyIndex lego = storage.body("left_lego"), bin = storage.body("center_big_box");
