@@ -153,6 +153,25 @@ TEST_CASE("a reach to an unreachable point fails with an IK reason") {
   CHECK(r.end_time == r.start_time);  // failed before moving
 }
 
+// Issue 5's "picking an object out of reach fails", physically: the block lies at the table's
+// far corner, 1.14 m from the base; top_grasp fails at its first reach, nothing is held and the
+// block stays where it was.
+TEST_CASE("top_grasp of a block out of reach fails with the reach reason and holds nothing") {
+  Fixture f;
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(0.98, 0.58, 0.02);
+  f.world->setObjectPose(f.a, far);
+  f.world->settle(0.2);
+  const Eigen::Vector3d before = f.world->pose(f.a).translation();
+  PolicyRunner grasp = f.runner("top_grasp", {f.panda, f.a});
+  const PolicyReport& r = grasp.runToCompletion(*f.world);
+  INFO(describe(r));
+  CHECK(r.status == StepStatus::Failure);
+  CHECK(r.reason.find("beyond the arm's reach") != std::string::npos);
+  CHECK_FALSE(f.world->heldObject(f.panda));
+  CHECK((f.world->pose(f.a).translation() - before).norm() < 0.002);
+}
+
 TEST_CASE("hyperparameter values are used, and bad bindings fail with a reason") {
   Fixture f;
   // approach = 5 cm: the block ends 5 cm up instead of the default 10.
