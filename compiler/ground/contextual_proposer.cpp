@@ -57,10 +57,46 @@ class ContextualProposer : public ModelProposer {
 
   RefinementProposal refine(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
                             const VerificationOutcome& outcome) override {
-    return ground::refine(ctx, schema, model, outcome);
+    return extendInstead(ctx, schema, model, ground::refine(ctx, schema, model, outcome));
   }
 
  private:
+  // A schema derived from a policy template that the refiner gives a stale delete over an object
+  // the action does not bind (TopGrasp(r, x) deleting On(x, _)) lacks that object as a
+  // parameter: what decides success is likely over it too (InReach(r, s) for x's support), and no
+  // literal over the parameters can say so. The schema is extended by the object and induced
+  // again, instead of keeping the wildcard.
+  RefinementProposal extendInstead(GroundingContext& ctx, std::uint32_t schema,
+                                   const ActionModel& model, RefinementProposal proposal) {
+    const Schema& derived = ctx.schemas[schema].schema;
+    if (!proposal.model || !derived.derived || derived.extended || !derived.decl.del.hole)
+      return proposal;
+    std::optional<Pattern> unbound;
+    for (const Pattern& p : proposal.model->del)
+      if (std::count_if(p.args.begin(), p.args.end(),
+                        [](const Term& t) { return t.kind == Term::Kind::Wildcard; }) == 1 &&
+          !contains(model.del, p))
+        unbound = p;
+    if (!unbound) return proposal;
+    const std::string name = derived.name(ctx.domain);
+    const std::string pattern = literalText(ctx.domain, derived.decl, *unbound);
+    ctx.extend(schema, *unbound, false);
+    std::string why;
+    std::optional<ActionModel> m = induced(ctx, schema, ctx.schemas[schema].required_add, &why);
+    if (!m) return proposal;
+    const model::Parameter& added = ctx.schemas[schema].schema.decl.params.back();
+    RefinementProposal out;
+    out.model = std::move(*m);
+    std::string evidence = "the policy changes " + pattern + ", an object the action does not bind";
+    for (const Refinement& c : proposal.changes)
+      if (c.change == pattern) evidence = c.evidence;
+    out.changes.push_back({name, "added parameter",
+                           ctx.domain.nameOf(added.name) + ": " +
+                               ctx.domain.nameOf(ctx.domain.types[added.type.object_type].name),
+                           evidence + "; the model is induced again over it", ctx.cycle});
+    return out;
+  }
+
   // ---- evidence for one schema
 
   std::size_t effectiveTrials(const GroundingContext& ctx, std::uint32_t schema) const {

@@ -13,6 +13,7 @@
 #include "compiler/ground/consistency.h"
 #include "compiler/ground/grounding_context.h"
 #include "compiler/ground/llm_proposer.h"
+#include "compiler/ground/planned_states.h"
 #include "compiler/ground/proposer.h"
 #include "compiler/ground/verifier.h"
 
@@ -293,6 +294,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
   for (ctx.cycle = 0;; ++ctx.cycle) {
     const std::size_t verified_before = ctx.candidates_verified;
     const std::size_t proposed_before = ctx.candidates_proposed;
+    addPlannedStates(ctx);  // where the verified actions lead: starts for the others' trials
     // ---- phase 1: propose until the candidates plan every task (or nothing new comes)
     std::optional<PlanCheck> contexts;
     if (options.use_planning_contexts && last) contexts = last;

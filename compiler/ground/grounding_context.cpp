@@ -82,7 +82,7 @@ GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunne
   per_schema_counter_.assign(schemas.size(), 0);
   for (std::uint32_t i = 0; i < schemas.size(); ++i) refresh(i);
   for (std::uint32_t t = 0; t < domain.task_sets.size(); ++t)
-    addPool(t, initialState(domain.task_sets[t]), "init", false);
+    addPool(t, initialState(domain.task_sets[t]), "init", false, {}, true);
 }
 
 bool GroundingContext::relevant(std::uint32_t task_set, const Atom& atom) const {
@@ -148,11 +148,20 @@ std::string GroundingContext::text(std::uint32_t schema, const ActionModel& mode
   return modelText(domain, schemas[schema].schema.decl, model);
 }
 
-void GroundingContext::addPool(std::uint32_t task_set, const State& state, std::string origin,
-                               bool sensed, std::vector<Atom> made_true) {
-  for (const PoolState& p : pool)
-    if (p.task_set == task_set && p.state == state) return;
-  pool.push_back(PoolState{task_set, state, std::move(origin), sensed, std::move(made_true)});
+bool GroundingContext::addPool(std::uint32_t task_set, const State& state, std::string origin,
+                               bool sensed, std::vector<Atom> made_true, bool reachable) {
+  for (PoolState& p : pool)
+    if (p.task_set == task_set && p.state == state) {
+      if (reachable && !p.reachable) {
+        p.reachable = true;
+        p.origin += " (" + origin + ")";
+        p.made_true = std::move(made_true);
+      }
+      return false;
+    }
+  pool.push_back(
+      PoolState{task_set, state, std::move(origin), sensed, std::move(made_true), reachable});
+  return true;
 }
 
 void GroundingContext::noteVocabulary(const TrialRecord& record) {

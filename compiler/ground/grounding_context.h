@@ -63,6 +63,9 @@ struct PoolState {
   std::string origin;  // "init", "end of trial 12"
   bool sensed = false; // from a trial (all sensable atoms) rather than declared
   std::vector<Atom> made_true;  // the end of a trial: what its policy made true (new situations)
+  // An initial state, or one the verified actions lead to from it (planned_states.h): where the
+  // tasks' plans pass, so where a missing action is most likely to start.
+  bool reachable = false;
 };
 
 class GroundingContext {
@@ -127,8 +130,9 @@ class GroundingContext {
   std::uint32_t addSchema(Schema schema);
   // Replaces a derived schema's declaration (extra parameter); its trials are rebound.
   void extend(std::uint32_t schema, const Pattern& pattern, bool added);
-  void addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed,
-               std::vector<Atom> made_true = {});
+  // False when the state is in the pool already (then only marked reachable, if it is).
+  bool addPool(std::uint32_t task_set, const State& state, std::string origin, bool sensed,
+               std::vector<Atom> made_true = {}, bool reachable = false);
 
   bool stopRequested() const;  // Ctrl-C or budget
   std::string stopReason() const;

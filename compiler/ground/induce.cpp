@@ -16,6 +16,13 @@ bool hasWildcard(const Literal& l) {
                      [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
 }
 
+// A change on exactly one object the action does not bind: the pattern an extra parameter of
+// a derived schema would bind.
+bool singleWildcard(const Pattern& p) {
+  return std::count_if(p.args.begin(), p.args.end(),
+                       [](const Term& t) { return t.kind == Term::Kind::Wildcard; }) == 1;
+}
+
 // The effect signature a trial is grouped by.
 struct Signature {
   Bits made_true, made_false;
@@ -217,13 +224,22 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
           if (t.kind == Term::Kind::Param && t.param < used.size()) used[t.param] = true;
     return std::count(used.begin(), used.end(), false);
   };
+  // A schema derived from a policy template may still gain a parameter: a change on one object
+  // it does not bind, in every focus trial (On(x, _) for a grasp), is what says which.
+  const bool extendable = schema.derived && !schema.extended;
+  auto extensions = [](const Learned& l) {
+    return std::count_if(l.unbound_deletes.begin(), l.unbound_deletes.end(), singleWildcard) +
+           std::count_if(l.unbound_adds.begin(), l.unbound_adds.end(), singleWildcard);
+  };
   // No contradictions first; then models that use every parameter and bind their effects to
-  // them (a change on an object the action does not name explains less); then the model that
-  // covers the most trials.
+  // them (a change on an object the action does not name explains less, unless it can become a
+  // parameter); then the model that covers the most trials.
   auto better = [&](const Candidate& a, const Candidate& b) {
     if (a.bad.empty() != b.bad.empty()) return a.bad.empty();
     if (a.bad.size() != b.bad.size()) return a.bad.size() < b.bad.size();
     if (unused(a) != unused(b)) return unused(a) < unused(b);
+    if (extendable && extensions(a.learned) != extensions(b.learned))
+      return extensions(a.learned) > extensions(b.learned);
     if (wildcards(a) != wildcards(b)) return wildcards(a) < wildcards(b);
     if (a.covered != b.covered) return a.covered > b.covered;
     return a.learned.model.add.size() > b.learned.model.add.size();
@@ -241,7 +257,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
       merged.insert(merged.end(), ordered[other].begin(), ordered[other].end());
       std::optional<Learned> next = learn(schema, space, trials, merged);
       if (!next || next->model.add.size() != learned->model.add.size() ||
-          !addsRequired(next->model))
+          !addsRequired(next->model) || (extendable && extensions(*next) < extensions(*learned)))
         continue;
       std::size_t covered_before, covered_after;
       std::vector<std::size_t> bad_before, bad_after;
@@ -318,11 +334,6 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   out.contradicting = best->bad.size();
   out.unbound_deletes = best->learned.unbound_deletes;
   // An extra parameter: a change on exactly one unbound object, the same in every focus trial.
-  auto singleWildcard = [](const Pattern& p) {
-    return std::count_if(p.args.begin(), p.args.end(), [](const Term& t) {
-             return t.kind == Term::Kind::Wildcard;
-           }) == 1;
-  };
   for (const Pattern& p : best->learned.unbound_deletes)
     if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, false};
   for (const Pattern& p : best->learned.unbound_adds)

@@ -35,6 +35,7 @@ std::vector<bool> situation(const model::Domain& domain, const model::TaskSet& s
 struct Candidate {
   Start start;
   std::size_t tried = 0;   // earlier trials from the same situation
+  bool reachable = false;  // a state the tasks' plans can pass through (PoolState::reachable)
   // Atoms another action just made true that the binding names: a situation some action
   // created is where this one is likely to do something (Holding(r, src) before a pour).
   std::size_t relevance = 0;
@@ -89,6 +90,7 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
           c.start.literals.push_back(toLiteral(a));
       c.start.randomize_others = false;
       c.start.origin = p.origin;
+      c.reachable = p.reachable;
       std::vector<bool> key = situation(ctx.domain, set, s.space, p.state, b);
       auto it = tried.find({p.task_set, key});
       c.tried = it == tried.end() ? 0 : it->second;
@@ -104,6 +106,7 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
   // One candidate per situation (the least tried first, then the richest).
   std::sort(pooled.begin(), pooled.end(), [](const Candidate& a, const Candidate& b) {
     if (a.tried != b.tried) return a.tried < b.tried;
+    if (a.reachable != b.reachable) return a.reachable;
     if (a.relevance != b.relevance) return a.relevance > b.relevance;
     if (a.richness != b.richness) return a.richness > b.richness;
     return a.tie < b.tie;
@@ -172,8 +175,18 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
         if (a.tried < b.tried) best = i;
         continue;
       }
+      if (a.reachable != b.reachable) {
+        if (a.reachable) best = i;
+        continue;
+      }
       if (a.relevance != b.relevance) {
         if (a.relevance > b.relevance) best = i;
+        continue;
+      }
+      // Among starts some action just created, the binding the state relates most (the held
+      // milk as the pour's source, the cup next to it as its target) before new objects.
+      if (a.relevance > 0 && a.richness != b.richness) {
+        if (a.richness > b.richness) best = i;
         continue;
       }
       std::size_t na = novelty(a), nb = novelty(b);
