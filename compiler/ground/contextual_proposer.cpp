@@ -334,21 +334,50 @@ class ContextualProposer : public ModelProposer {
       if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
       if (const ActionModel* m = currentModel(ctx, o.schema))
         if (contains(m->pre, o.lifted) || contains(m->add, o.lifted)) continue;
-      Literal absent = o.lifted;
-      absent.negated = true;
-      std::vector<Literal> holds{absent};
-      if (!s.schema.decl.pre.hole)
-        for (const Literal& l : s.schema.given().pre) holds.push_back(l);
-      budget -= probe(ctx, o.schema, kTargetedTrials, holds, o.partial,
-                      "achieve " + ctx.domain.toString(needed, set));
       ++tried;
-      std::optional<std::size_t> index = indexOf(s.space, o.lifted);
       bool seen = false;
-      for (const LiftedTrial& t : ctx.lifted(o.schema))
-        seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+      for (const std::vector<Literal>& holds : experimentStarts(ctx, o.schema, o.lifted)) {
+        if (budget < kTargetedTrials / 2 || ctx.stopRequested()) break;
+        budget -= probe(ctx, o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials,
+                        holds, o.partial, "achieve " + ctx.domain.toString(needed, set));
+        std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
+        for (const LiftedTrial& t : ctx.lifted(o.schema))
+          seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+        if (seen) break;
+      }
       if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
     }
     return proposed;
+  }
+
+  // Where to try whether a schema's policy makes `wanted` true: starts where it is false and the
+  // precondition holds (as written, or as the current model has it), then the same with one
+  // precondition the action does not consume turned around, since another situation may be what
+  // makes the policy achieve it (put_inside puts a book into an open cabinet, onto a closed one).
+  std::vector<std::vector<Literal>> experimentStarts(const GroundingContext& ctx,
+                                                     std::uint32_t schema, const Literal& wanted) const {
+    const SchemaState& s = ctx.schemas[schema];
+    Literal absent = wanted;
+    absent.negated = true;
+    std::vector<Literal> pre;
+    if (!s.schema.decl.pre.hole) pre = s.schema.given().pre;
+    else if (const ActionModel* m = currentModel(ctx, schema)) pre = m->pre;
+    pre.erase(std::remove_if(pre.begin(), pre.end(),
+                             [&](const Literal& l) { return l.predicate == wanted.predicate; }),
+              pre.end());
+    std::vector<std::vector<Literal>> out;
+    std::vector<Literal> base{absent};
+    base.insert(base.end(), pre.begin(), pre.end());
+    out.push_back(base);
+    if (!s.schema.decl.pre.hole) return out;
+    const ActionModel* m = currentModel(ctx, schema);
+    for (std::size_t i = 0; i < pre.size(); ++i) {
+      if (pre[i].negated || (m && contains(m->del, pre[i]))) continue;
+      std::vector<Literal> flipped = base;
+      flipped[i + 1].negated = true;
+      out.push_back(std::move(flipped));
+    }
+    return out;
   }
 
   std::size_t requireAdd(GroundingContext& ctx, std::uint32_t schema, const Literal& lifted,
