@@ -132,9 +132,13 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     if (!j.verdict.applicable) continue;
     (j.verdict.consistent ? good : bad).push_back(&j);
   }
-  // A contrast needs a few trials on each side; with one or two, some literal separates them by
-  // chance.
-  if (good.size() < 2 || bad.empty() || decl.params.empty()) return out;
+  if (bad.empty() || decl.params.empty()) return out;
+  // A contrast needs a few consistent trials; with one or none, some literal separates them from
+  // the failures by chance. Then only the model's own word makes a hypothesis: a literal it
+  // deletes without requiring (so it expects it to hold) that was false at the start of every
+  // failure. The refined model's verification tests it from starts where it holds. (A two-arm
+  // action whose second grasp is rare in random starts may fail in every trial for want of it.)
+  const bool thin = good.size() < 2;
   std::string lifted_head = ctx.domain.nameOf(decl.name) + "(";
   for (std::size_t i = 0; i < decl.params.size(); ++i)
     lifted_head += (i ? ", " : "") + ctx.domain.nameOf(decl.params[i].name);
@@ -150,7 +154,9 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
     for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
     std::vector<bool> excluded(bad.size(), false);
-    while (std::count(excluded.begin(), excluded.end(), false) > 0) {
+    for (;;) {
+      const auto left = static_cast<std::size_t>(std::count(excluded.begin(), excluded.end(), false));
+      if (left == 0) break;
       struct Choice {
         std::size_t literal = 0;
         bool negated = false;
@@ -163,6 +169,7 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
           Literal cand = space.literals[l];
           cand.negated = negated;
           if (contains(next.pre, cand)) continue;
+          if (thin && (negated || !contains(next.del, cand))) continue;
           bool all_good = std::all_of(start_good.begin(), start_good.end(),
                                       [&](const std::vector<bool>& st) { return st[l] != negated; });
           if (!all_good) continue;
@@ -170,6 +177,7 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
           for (std::size_t b = 0; b < bad.size(); ++b)
             if (!excluded[b] && start_bad[b][l] == negated) ++removes;
           if (removes == 0) continue;
+          if (thin && removes < left) continue;
           // Positive literals first (a negated one is a last resort), then literals of
           // predicates the model already talks about, then the one that explains the most.
           int preference = (negated ? 0 : 4) + (mentionsPredicate(next, cand.predicate) ? 2 : 0);
@@ -196,9 +204,11 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
       }
       next.pre.push_back(lit);
       std::string text = literalText(ctx.domain, decl, lit);
-      out.push_back({lit, lifted_head + " ended consistent in " + fraction(with_ok, with) +
-                              " trials where " + text + " held at the start and in " +
-                              fraction(without_ok, without) + " where it did not"});
+      std::string evidence = lifted_head + " ended consistent in " + fraction(with_ok, with) +
+                             " trials where " + text + " held at the start and in " +
+                             fraction(without_ok, without) + " where it did not";
+      if (thin) evidence += "; the model deletes " + text + " without requiring it";
+      out.push_back({lit, evidence});
     }
   }
 

@@ -35,7 +35,9 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
 // Literals over the parameters that held at the start of every consistent trial and were false at
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start
 // where pre holds. Each comes with its evidence ("Stack(r, x, s) ended consistent in 9/9 trials
-// where Clear(s) held at the start and in 0/7 where it did not").
+// where Clear(s) held at the start and in 0/7 where it did not"). With fewer than two consistent
+// trials the only candidate is a literal the model deletes without requiring, false at the start
+// of every inconsistent trial (a hypothesis for verification to test).
 struct PreconditionEvidence {
   model::Literal literal;
   std::string evidence;

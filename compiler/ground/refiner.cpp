@@ -14,18 +14,32 @@ std::string fraction(std::size_t a, std::size_t b) {
   return std::to_string(a) + "/" + std::to_string(b);
 }
 
-// The trials the refinement reasons about: this template's, with the incumbent hyperparameters
-// when there is one (so that a bad setting is not mistaken for a missing precondition).
-std::vector<std::size_t> relevantTrials(const GroundingContext& ctx, std::uint32_t schema,
+// The trials the refinement reasons about, judged against `model`: this template's with the
+// incumbent hyperparameters when there is one (so that a bad setting is not mistaken for a
+// missing precondition). When fewer than two of those are consistent, the failures under every
+// setting count too: then the contrast only accepts a literal that explains every failure
+// (contrast.h), and more failures only make that harder.
+std::vector<JudgedTrial> evidenceTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                        const ActionModel& model,
                                         const VerificationOutcome& outcome) {
-  std::vector<std::size_t> out;
+  std::vector<std::size_t> ids;
   for (std::size_t id : ctx.schemas[schema].trials) {
     const TrialRecord& r = ctx.log[id];
-    if (r.policy != outcome.policy || !r.result.realized) continue;
-    if (!outcome.hyperparameters.empty() && r.hyperparameters != outcome.hyperparameters) continue;
-    out.push_back(id);
+    if (r.policy == outcome.policy && r.result.realized) ids.push_back(id);
   }
-  return out;
+  std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, ids);
+  auto incumbent = [&](const JudgedTrial& j) {
+    return outcome.hyperparameters.empty() || j.record->hyperparameters == outcome.hyperparameters;
+  };
+  const auto consistent = std::count_if(judged.begin(), judged.end(), [&](const JudgedTrial& j) {
+    return incumbent(j) && j.verdict.applicable && j.verdict.consistent;
+  });
+  judged.erase(std::remove_if(judged.begin(), judged.end(),
+                              [&](const JudgedTrial& j) {
+                                return !incumbent(j) && (consistent >= 2 || j.verdict.consistent);
+                              }),
+               judged.end());
+  return judged;
 }
 
 std::string mostCommonReason(const std::vector<JudgedTrial>& judged) {
@@ -50,7 +64,7 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   const SchemaState& s = ctx.schemas.at(schema);
   const model::ActionSchema& decl = s.schema.decl;
   const std::string action = s.schema.name(ctx.domain);
-  std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, relevantTrials(ctx, schema, outcome));
+  std::vector<JudgedTrial> judged = evidenceTrials(ctx, schema, model, outcome);
   std::vector<const JudgedTrial*> good, bad;
   for (const JudgedTrial& j : judged) {
     if (!j.verdict.applicable) continue;
@@ -81,13 +95,15 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   }
 
   // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
-  for (const PreconditionEvidence& p : missingPreconditions(ctx, schema, next, judged)) {
+  const std::vector<PreconditionEvidence> missing = missingPreconditions(ctx, schema, next, judged);
+  for (const PreconditionEvidence& p : missing) {
     next.pre.push_back(p.literal);
     change("added precondition", literalText(ctx.domain, decl, p.literal), p.evidence);
   }
 
-  // ---- wrong effects: nothing was ever consistent, but the policy did run through
-  if (good.empty()) {
+  // ---- wrong effects: nothing was ever consistent, but the policy did run through (and no
+  // missing precondition explains the failures)
+  if (good.empty() && missing.empty()) {
     std::vector<const JudgedTrial*> ran;
     for (const JudgedTrial* j : bad)
       if (j->record->result.policy_succeeded) ran.push_back(j);

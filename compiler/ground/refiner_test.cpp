@@ -185,6 +185,99 @@ action Lift(r1: arm, r2: arm, x: box_item, s: surface) {
   CHECK(g.model("Lift").find("Holding(r2, x)") != std::string::npos);
 }
 
+// Random starts where a two-arm Lift's written pre holds seldom have the second arm on the box
+// too, so its verification may end with one consistent trial or none: too few for a contrast.
+// The model's own del names what it expects to hold; the failures show it never did.
+TEST_CASE("two-arm Lift that succeeded once or never: the Holding it deletes becomes a precondition") {
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain storage;
+import "std/household.btg";
+import "std/dual_arm.btg";
+action Lift(a: arm, b: arm, x: bin, s: surface) {
+  pre: Holding(a, x), InReach(a, s), InReach(b, s);
+  add: On(x, s), HandEmpty(a), HandEmpty(b);
+  del: Holding(a, x), Holding(b, x);
+  policy: dual_place;
+}
+tasks Storage {
+  objects left, right: arm;
+  objects box: bin;
+  objects table, board: place;
+  init: HandEmpty(left), HandEmpty(right), On(box, table), InReach(left, table),
+        InReach(left, board), InReach(right, table), InReach(right, board);
+  task hard: goal On(box, board);
+}
+)");
+  TabletopWorld world(*domain);  // a bin is heavy: one arm cannot carry it
+  FakeTrialRunner runner(world);
+  GroundOptions options;
+  GroundingContext ctx(*domain, runner, options, nullptr);
+  const std::uint32_t lift = 0;
+  const model::ActionSchema& decl = ctx.schemas[lift].schema.decl;
+  const model::TaskSet& set = ctx.taskSet(0);
+  auto object = [&](const std::string& name) {
+    for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
+      if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
+    FAIL("no object " << name);
+    return model::ObjectIndex{0};
+  };
+  auto atom = [&](const std::string& predicate, std::vector<model::ObjectIndex> args) {
+    model::GroundLiteral l;
+    l.predicate = *ctx.domain.findPredicate(predicate);
+    l.args = std::move(args);
+    return l;
+  };
+  const model::ObjectIndex left = object("left"), right = object("right"), box = object("box"),
+                           board = object("board");
+  const model::PolicyId policy = decl.policies.front();
+  const std::vector<double> defaults = ctx.sampler.incumbent(lift, policy);
+  auto liftFrom = [&](bool both_hold) {
+    TrialPlan p;
+    p.schema = lift;
+    p.binding = {left, right, box, board};
+    p.policy = policy;
+    p.hyperparameters = defaults;
+    p.start = {atom("Holding", {left, box}), atom("InReach", {left, board}),
+               atom("InReach", {right, board}),
+               both_hold ? atom("Holding", {right, box}) : atom("HandEmpty", {right})};
+    p.purpose = "test";
+    return p;
+  };
+  std::vector<TrialPlan> plans(5, liftFrom(false));
+  VerificationOutcome outcome;
+  outcome.policy = policy;
+  SUBCASE("one consistent trial") {
+    plans.push_back(liftFrom(true));
+    outcome.hyperparameters = defaults;
+  }
+  SUBCASE("no consistent trial") {}
+  ctx.run(plans);
+  const ActionModel written = ctx.schemas[lift].schema.given();
+  RefinementProposal r = refine(ctx, lift, written, outcome);
+  INFO(r.why);
+  REQUIRE(r.model);
+  CHECK(modelText(ctx.domain, decl, *r.model).find("pre: Holding(a, x), Holding(b, x)") !=
+        std::string::npos);
+  bool added = false;
+  for (const Refinement& c : r.changes)
+    added = added || (c.kind == "added precondition" && c.change == "Holding(b, x)");
+  CHECK(added);
+
+  // Without the model's word (it does not delete Holding(b, x)) so few consistent trials are
+  // no evidence for a precondition.
+  ActionModel silent = written;
+  silent.del.erase(std::remove_if(silent.del.begin(), silent.del.end(),
+                                  [&](const model::Literal& l) {
+                                    return literalText(ctx.domain, decl, l) == "Holding(b, x)";
+                                  }),
+                   silent.del.end());
+  REQUIRE(silent.del.size() + 1 == written.del.size());
+  RefinementProposal without = refine(ctx, lift, silent, outcome);
+  bool guessed = false;
+  for (const Refinement& c : without.changes) guessed = guessed || c.kind == "added precondition";
+  CHECK_FALSE(guessed);
+}
+
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
   std::string blocks = testing::blocksWith("");
   std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks
