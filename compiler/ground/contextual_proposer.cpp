@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <set>
 
+#include "compiler/ground/extension.h"
 #include "compiler/ground/induce.h"
 #include "compiler/ground/proposer.h"
 #include "compiler/ground/start_states.h"
@@ -57,43 +58,74 @@ class ContextualProposer : public ModelProposer {
 
   RefinementProposal refine(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
                             const VerificationOutcome& outcome) override {
-    return extendInstead(ctx, schema, model, ground::refine(ctx, schema, model, outcome));
+    return extendInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
   }
 
  private:
-  // A schema derived from a policy template that the refiner gives a stale delete over an object
-  // the action does not bind (TopGrasp(r, x) deleting On(x, _)) lacks that object as a
-  // parameter: what decides success is likely over it too (InReach(r, s) for x's support), and no
-  // literal over the parameters can say so. The schema is extended by the object and induced
-  // again, instead of keeping the wildcard.
+  // A schema derived from a policy template has the template's parameters only, and what it
+  // needs can be over an object it does not bind. Two signs of that: the refiner gives it a
+  // stale delete over such an object (TopGrasp(r, x) deleting On(x, _)), or finds no literal
+  // over the parameters that separates success from failure while one over an object they relate
+  // to does (PourInto(r, src, dst) works where On(dst, s) and InReach(r, s), extension.h). The
+  // schema is then extended by that object and induced again.
   RefinementProposal extendInstead(GroundingContext& ctx, std::uint32_t schema,
-                                   const ActionModel& model, RefinementProposal proposal) {
+                                   const ActionModel& model, const VerificationOutcome& outcome,
+                                   RefinementProposal proposal) {
     const Schema& derived = ctx.schemas[schema].schema;
-    if (!proposal.model || !derived.derived || derived.extended || !derived.decl.del.hole)
-      return proposal;
-    std::optional<Pattern> unbound;
-    for (const Pattern& p : proposal.model->del)
-      if (std::count_if(p.args.begin(), p.args.end(),
-                        [](const Term& t) { return t.kind == Term::Kind::Wildcard; }) == 1 &&
-          !contains(model.del, p))
-        unbound = p;
-    if (!unbound) return proposal;
+    if (!derived.derived || derived.extended || !derived.decl.del.hole) return proposal;
     const std::string name = derived.name(ctx.domain);
-    const std::string pattern = literalText(ctx.domain, derived.decl, *unbound);
+    std::optional<Pattern> unbound;
+    std::vector<Literal> conditions;  // what the new parameter must satisfy in pre
+    std::string evidence;
+    if (proposal.model) {
+      for (const Pattern& p : proposal.model->del)
+        if (std::count_if(p.args.begin(), p.args.end(),
+                          [](const Term& t) { return t.kind == Term::Kind::Wildcard; }) == 1 &&
+            !contains(model.del, p))
+          unbound = p;
+      if (!unbound) return proposal;
+      const std::string pattern = literalText(ctx.domain, derived.decl, *unbound);
+      evidence = "the policy changes " + pattern + ", an object the action does not bind";
+      for (const Refinement& c : proposal.changes)
+        if (c.change == pattern) evidence = c.evidence;
+    } else {
+      std::optional<ParameterExtension> ext =
+          separatingExtension(ctx, schema, judgeTrials(ctx, schema, model, outcome.trials));
+      if (!ext) return proposal;
+      unbound = ext->pattern;
+      Literal own = ext->pattern;
+      for (Term& t : own.args)
+        if (t.kind == Term::Kind::Wildcard) {
+          t.kind = Term::Kind::Param;
+          t.param = static_cast<std::uint32_t>(derived.decl.params.size());
+        }
+      conditions = {own, ext->condition};
+      evidence = std::to_string(ext->consistent) + " consistent trials started where " +
+                 literalText(ctx.domain, derived.decl, ext->pattern) + " named an object o with " +
+                 "the condition over o; " + std::to_string(ext->separated) + " of " +
+                 std::to_string(ext->inconsistent) + " inconsistent ones did not";
+    }
     ctx.extend(schema, *unbound, false);
+    const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
     std::string why;
-    std::optional<ActionModel> m = induced(ctx, schema, ctx.schemas[schema].required_add, &why);
+    // A new delete changes what the trials say about the effects: induce again. A condition
+    // over the new parameter leaves the effects as they were verified against.
+    std::optional<ActionModel> m = conditions.empty()
+                                       ? induced(ctx, schema, ctx.schemas[schema].required_add, &why)
+                                       : std::optional<ActionModel>(model);
     if (!m) return proposal;
-    const model::Parameter& added = ctx.schemas[schema].schema.decl.params.back();
+    for (const Literal& l : conditions)
+      if (!contains(m->pre, l)) m->pre.push_back(l);
+    canonicalize(*m);
+    const model::Parameter& added = decl.params.back();
+    std::string change = ctx.domain.nameOf(added.name) + ": " +
+                         ctx.domain.nameOf(ctx.domain.types[added.type.object_type].name);
+    for (const Literal& l : conditions) change += ", pre " + literalText(ctx.domain, decl, l);
     RefinementProposal out;
     out.model = std::move(*m);
-    std::string evidence = "the policy changes " + pattern + ", an object the action does not bind";
-    for (const Refinement& c : proposal.changes)
-      if (c.change == pattern) evidence = c.evidence;
-    out.changes.push_back({name, "added parameter",
-                           ctx.domain.nameOf(added.name) + ": " +
-                               ctx.domain.nameOf(ctx.domain.types[added.type.object_type].name),
-                           evidence + "; the model is induced again over it", ctx.cycle});
+    out.changes.push_back({name, "added parameter", change,
+                           evidence + (conditions.empty() ? "; the model is induced again over it" : ""),
+                           ctx.cycle});
     return out;
   }
 
@@ -477,6 +509,7 @@ class ContextualProposer : public ModelProposer {
     }
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
              std::to_string(judged.size()) + " trials without it";
+    if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
     if (std::optional<std::pair<std::uint32_t, model::TypeId>> split = splitType(ctx, schema, judged)) {
       Schema narrowed = s.schema;
       narrowed.decl.params[split->first].type.object_type = split->second;
@@ -495,6 +528,28 @@ class ContextualProposer : public ModelProposer {
       return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
     }
     return 0;
+  }
+
+  // A precondition no plan can reach, and the policy did something else from starts without it
+  // (pour_into from a full source, where the model learned pouring from a half-full one): the
+  // model those trials support is another candidate. Only for holes; the written clauses stay.
+  std::size_t reinduceWithout(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
+                              const std::vector<std::size_t>& ids) {
+    SchemaState& s = ctx.schemas[schema];
+    if (!s.schema.decl.pre.hole || !s.schema.decl.add.hole) return 0;
+    std::vector<LiftedTrial> without;
+    for (LiftedTrial& t : ctx.lifted(schema))
+      if (std::find(ids.begin(), ids.end(), t.record->id) != ids.end()) without.push_back(std::move(t));
+    InductionOptions opt;
+    opt.relevant = ctx.relevance();
+    Induction ind = induce(ctx.domain, s.schema, s.space, without, opt);
+    if (!ind.model || contains(ind.model->pre, pre)) return 0;
+    ActionModel m = withoutImpliedPreconditions(ctx, schema, *ind.model);
+    canonicalize(m);
+    const std::string text = literalText(ctx.domain, s.schema.decl, pre);
+    ctx.trace("reinduce " + s.schema.name(ctx.domain) + " without " + text + ": " + ctx.text(schema, m));
+    return ctx.propose(schema, m, "induced from " + std::to_string(ind.focus.size()) +
+                                      " trials started without " + text) ? 1 : 0;
   }
 
   // A parameter and a narrower type under which every trial was consistent (at least two) and
