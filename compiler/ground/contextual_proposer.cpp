@@ -31,7 +31,7 @@ namespace {
 
 constexpr std::size_t kProbeTrials = 8;      // first evidence for a schema with holes
 constexpr std::size_t kTargetedTrials = 4;   // per schema and needed literal
-constexpr std::size_t kContextBudget = 24;   // trials per feedback cycle for context work
+constexpr std::size_t kContextBudget = 32;   // trials per feedback cycle for context work
 
 bool hasWildcard(const Literal& l) {
   return std::any_of(l.args.begin(), l.args.end(),
@@ -58,7 +58,59 @@ class ContextualProposer : public ModelProposer {
 
   RefinementProposal refine(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
                             const VerificationOutcome& outcome) override {
-    return extendInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
+    RefinementProposal r =
+        extendInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
+    if (!r.model && ctx.schemas[schema].schema.decl.pre.hole) return narrowed(ctx, schema, model, outcome, r);
+    return r;
+  }
+
+  // No literal held in every consistent trial and separated the failures: the policy works in
+  // more than one kind of situation (picking from a table, and from inside a cabinet), which one
+  // precondition cannot say. The literal that keeps the most consistent trials while no failure
+  // starts where it holds narrows the model to one of them; the others become starts where the
+  // action does not apply, not failures. Planning contexts ask for the rest later.
+  RefinementProposal narrowed(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
+                              const VerificationOutcome& outcome, RefinementProposal proposal) {
+    const SchemaState& s = ctx.schemas[schema];
+    const model::ActionSchema& decl = s.schema.decl;
+    std::vector<std::vector<bool>> good, bad;
+    for (const JudgedTrial& j : judgeTrials(ctx, schema, model, outcome.trials)) {
+      if (!j.verdict.applicable) continue;
+      (j.verdict.consistent ? good : bad)
+          .push_back(lift(ctx.domain, decl, s.space, *j.record, ctx.relevance()).start);
+    }
+    if (good.size() < 2 || bad.empty()) return proposal;
+    // Of a kind the task sets' inits state first (they start there: a book on a table), then
+    // the literal that keeps the most.
+    std::optional<std::size_t> best;
+    std::pair<bool, std::size_t> best_score{false, 0};
+    std::size_t best_kept = 0;
+    for (std::size_t l = 0; l < s.space.literals.size(); ++l) {
+      if (contains(model.pre, s.space.literals[l])) continue;
+      if (std::any_of(bad.begin(), bad.end(), [&](const std::vector<bool>& st) { return st[l]; }))
+        continue;
+      auto kept = static_cast<std::size_t>(
+          std::count_if(good.begin(), good.end(), [&](const std::vector<bool>& st) { return st[l]; }));
+      std::pair<bool, std::size_t> score{declaredKind(ctx, decl, s.space.literals[l]), kept};
+      if (kept >= 2 && score > best_score) {
+        best = l;
+        best_score = score;
+        best_kept = kept;
+      }
+    }
+    if (!best) return proposal;
+    RefinementProposal out;
+    out.model = model;
+    out.model->pre.push_back(s.space.literals[*best]);
+    canonicalize(*out.model);
+    const std::string text = literalText(ctx.domain, decl, s.space.literals[*best]);
+    out.changes.push_back({s.schema.name(ctx.domain), "added precondition", text,
+                           "no literal held in every consistent trial; " + text + " held in " +
+                               std::to_string(best_kept) + "/" + std::to_string(good.size()) +
+                               " consistent trials and in none of " + std::to_string(bad.size()) +
+                               " inconsistent ones",
+                           ctx.cycle});
+    return out;
   }
 
  private:

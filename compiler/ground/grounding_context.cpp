@@ -92,6 +92,14 @@ bool GroundingContext::relevant(std::uint32_t task_set, const Atom& atom) const 
   std::vector<model::TypeId> kind{atom.predicate};
   for (ObjectIndex o : atom.args) kind.push_back(set.objects.at(o).type);
   if (ground_kinds_.at(task_set).count(kind)) return true;
+  // A kind of a subtype fits: InReach over a cabinet (a container, a fixture) when the author
+  // says which table (a fixture) the robot reaches.
+  for (const std::vector<model::TypeId>& k : ground_kinds_.at(task_set)) {
+    if (k[0] != atom.predicate || k.size() != kind.size()) continue;
+    bool fits = true;
+    for (std::size_t i = 1; i < k.size() && fits; ++i) fits = domain.isSubtype(kind[i], k[i]);
+    if (fits) return true;
+  }
   for (const std::vector<model::TypeId>& k : written_kinds_) {
     if (k[0] != atom.predicate || k.size() != kind.size()) continue;
     bool fits = true;
