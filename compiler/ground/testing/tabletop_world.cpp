@@ -60,6 +60,22 @@ TabletopWorld::TabletopWorld(const model::Domain& domain, TabletopRules rules)
       const model::SceneBody* body = nullptr;
       if (set.scene != kNone && set.objects[o].scene_body != kNone)
         body = &domain.scenes[set.scene].bodies[set.objects[o].scene_body];
+      // As in the simulation, a fixture of a scene has a switch only with a button (a keypoint
+      // of the scene, or a link of its URDF, which this world does not read: then the task set
+      // must speak of its switch).
+      if (body && r.switchable[o]) {
+        bool button = false;
+        for (const auto& [key, offset] : body->keypoints) button = button || domain.nameOf(key) == "button";
+        auto mentioned = [&](const std::vector<model::GroundLiteral>& literals) {
+          for (const model::GroundLiteral& l : literals)
+            if ((l.predicate == v.switched_on || l.predicate == v.switched_off) && l.args[0] == o)
+              return true;
+          return false;
+        };
+        bool spoken = mentioned(set.init);
+        for (const model::Task& t : set.tasks) spoken = spoken || mentioned(t.goal);
+        r.switchable[o] = button || (body->shape.kind == model::Shape::Kind::Urdf && spoken);
+      }
       if (!rules_.unlimited.empty()) r.unlimited[o] = rules_.unlimited.count(name) > 0;
       else if (body) r.unlimited[o] = body->role == model::BodyRole::Fixture &&  // a table, a
                                       body->shape.kind != model::Shape::Kind::Region;  // cabinet
