@@ -50,11 +50,29 @@ std::shared_ptr<model::Domain> buildDomain(const GroundingContext& ctx, ModelSet
   return d;
 }
 
+namespace {
+
+plan::PlanOptions groundingPlanOptions() {
+  plan::PlanOptions options;
+  options.search.max_expansions = 200000;
+  return options;
+}
+
+}  // namespace
+
+std::size_t tasksSolved(const model::Domain& domain) {
+  const plan::PlanOptions options = groundingPlanOptions();
+  std::size_t solved = 0;
+  for (std::uint32_t t = 0; t < domain.task_sets.size(); ++t)
+    for (const plan::TaskPlan& tp : plan::Plan(domain, t, options).tasks)
+      solved += tp.outcome == plan::SearchOutcome::Solved;
+  return solved;
+}
+
 PlanCheck planAll(const GroundingContext& ctx, ModelSet set) {
   PlanCheck check;
   check.domain = buildDomain(ctx, set, &check.action_schema);
-  plan::PlanOptions options;
-  options.search.max_expansions = 200000;
+  const plan::PlanOptions options = groundingPlanOptions();
   for (std::uint32_t t = 0; t < check.domain->task_sets.size(); ++t) {
     const model::TaskSet& ts = check.domain->task_sets[t];
     plan::PlanResult result = plan::Plan(*check.domain, t, options);

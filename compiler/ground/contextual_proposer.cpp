@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <set>
 
+#include "compiler/ground/completeness.h"
 #include "compiler/ground/extension.h"
 #include "compiler/ground/induce.h"
 #include "compiler/ground/proposer.h"
@@ -396,6 +397,11 @@ class ContextualProposer : public ModelProposer {
           options.push_back({i, l, *partial});
       }
     }
+    // A model adds it already: the literal is not missing an achiever, the achiever is blocked
+    // (relaxation and the what-if questions are for that).
+    for (const Option& o : options)
+      if (const ActionModel* m = currentModel(ctx, o.schema))
+        if (contains(m->add, o.lifted)) return 0;
     // First a schema whose trials already made the literal true.
     for (const Option& o : options) {
       SchemaState& s = ctx.schemas[o.schema];
@@ -689,8 +695,45 @@ class ContextualProposer : public ModelProposer {
         }
         if (proposed > 0 || budget < kTargetedTrials) break;
       }
+    if (proposed == 0) proposed += relaxWhatIf(ctx, check, budget);
     if (proposed == 0) proposed += relaxDeadPreconditions(ctx, budget);
     return proposed;
+  }
+
+  // The contexts name no single culprit when the preconditions are each reachable but not in the
+  // order a plan needs them (a base that only drives with an empty hand cannot carry anything
+  // anywhere). Ask the planner instead: the precondition whose removal plans the most tasks more
+  // is tried without, from starts where it is false. Preconditions an action consumes (del) and
+  // literals the user wrote stay.
+  std::size_t relaxWhatIf(GroundingContext& ctx, const PlanCheck& check, std::size_t& budget) {
+    if (budget < 2 * kTargetedTrials || !check.domain) return 0;
+    std::optional<std::pair<std::uint32_t, Literal>> best;
+    std::size_t best_solved = check.solved;
+    for (std::size_t k = 0; k < check.action_schema.size(); ++k) {
+      const std::uint32_t schema = check.action_schema[k];
+      const SchemaState& s = ctx.schemas[schema];
+      if (!s.schema.decl.pre.hole || s.schema.specialized) continue;
+      const ActionModel* current = currentModel(ctx, schema);
+      if (!current) continue;
+      for (const Literal& l : current->pre) {
+        if (contains(current->del, l)) continue;
+        model::Domain what_if = *check.domain;
+        std::vector<Literal>& pre = what_if.actions[k].pre.literals;
+        pre.erase(std::remove_if(pre.begin(), pre.end(),
+                                 [&](const Literal& p) { return sameLiteral(p, l); }),
+                  pre.end());
+        std::size_t solved = tasksSolved(what_if);
+        if (solved > best_solved) {
+          best_solved = solved;
+          best = std::make_pair(schema, l);
+        }
+      }
+    }
+    if (!best) return 0;
+    ctx.trace("what-if: without " + literalText(ctx.domain, ctx.schemas[best->first].schema.decl, best->second) +
+              " in " + ctx.schemas[best->first].schema.name(ctx.domain) + ", " +
+              std::to_string(best_solved) + " tasks plan (now " + std::to_string(check.solved) + ")");
+    return relaxLifted(ctx, best->first, best->second, budget);
   }
 };
 
