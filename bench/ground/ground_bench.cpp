@@ -310,6 +310,7 @@ int table3(const Args& args) {
     }
     int ok = 0;
     std::vector<double> fc, trials;
+    std::vector<std::string> misses;  // per seed not repaired: what the grounding said
     for (int seed = 1; seed <= args.seeds; ++seed) {
       ground::GroundOptions o;
       o.seed = static_cast<std::uint64_t>(seed);
@@ -323,16 +324,24 @@ int table3(const Args& args) {
           refined = refined || (ref.kind == d.kind && ref.change == d.change);
         }
       bool verified = false;
+      std::string note;
       for (const ground::GroundedAction& a : r.actions)
-        if (a.schema.name(*r.domain) == d.action)
+        if (a.schema.name(*r.domain) == d.action) {
           verified = a.status == ground::ActionStatus::Verified &&
                      modelText(*r.domain, a.schema.decl, a.model).find(d.change) != std::string::npos;
+          note = a.note;
+        }
       ok += refined && verified;
+      if (!(refined && verified))
+        misses.push_back("seed " + std::to_string(seed) + ": " +
+                         (refined ? "repaired, not verified" : "not repaired") +
+                         (note.empty() ? "" : " (" + note + ")"));
       fc.push_back(double(rounds));
       trials.push_back(double(r.trials));
     }
     std::printf("%-58s %2d/%-11d %-8.1f %.0f\n", d.label.c_str(), ok, args.seeds, mean(fc),
                 mean(trials));
+    for (const std::string& m : misses) std::printf("    %s\n", m.c_str());
     total += ok;
     n += args.seeds;
     fcs.insert(fcs.end(), fc.begin(), fc.end());
