@@ -602,6 +602,12 @@ class ContextualProposer : public ModelProposer {
     opt.relevant = ctx.relevance();
     Induction ind = induce(ctx.domain, s.schema, s.space, without, opt);
     if (!ind.model || contains(ind.model->pre, pre)) return 0;
+    // Only another effect makes it another candidate: the same adds under other preconditions
+    // (a grasp from where the blocked instance wanted it) would just replace a better model.
+    const ActionModel* current = currentModel(ctx, schema);
+    if (current && std::all_of(ind.model->add.begin(), ind.model->add.end(),
+                               [&](const Literal& a) { return contains(current->add, a); }))
+      return 0;
     ActionModel m = withoutImpliedPreconditions(ctx, schema, *ind.model);
     canonicalize(m);
     const std::string text = literalText(ctx.domain, s.schema.decl, pre);
