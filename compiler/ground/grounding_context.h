@@ -79,7 +79,8 @@ class GroundingContext {
   const GroundOptions& options;
   ProgressSink* progress_sink;
 
-  std::vector<SchemaState> schemas;
+  // A deque: adding a schema (a specialization) keeps references to the others valid.
+  std::deque<SchemaState> schemas;
   std::vector<bool> observable;  // per predicate: the runner senses it
   std::vector<bool> vocabulary;  // observable, and used by the task sets or changed by a trial
   // Observable and mentioned by the author (task sets, written models): the predicates whose
