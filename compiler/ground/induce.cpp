@@ -234,8 +234,14 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   // No contradictions first; then models that use every parameter and bind their effects to
   // them (a change on an object the action does not name explains less, unless it can become a
   // parameter); then the model that covers the most trials.
+  // A model that only deletes plans nothing: one that says what the policy achieves comes first
+  // even if a few trials contradict it (a grasp of x, though a few grasps took the block lying
+  // on x): verification finds those trials again and refinement adds what separates them. Among
+  // the rest, a contradiction costs two covered trials.
+  auto score = [](const Candidate& c) { return long(c.covered) - 2 * long(c.bad.size()); };
   auto better = [&](const Candidate& a, const Candidate& b) {
-    if (a.bad.empty() != b.bad.empty()) return a.bad.empty();
+    if (a.learned.model.add.empty() != b.learned.model.add.empty()) return b.learned.model.add.empty();
+    if (a.bad.empty() != b.bad.empty() && score(a) != score(b)) return score(a) > score(b);
     if (a.bad.size() != b.bad.size()) return a.bad.size() < b.bad.size();
     if (unused(a) != unused(b)) return unused(a) < unused(b);
     if (extendable && extensions(a.learned) != extensions(b.learned))
