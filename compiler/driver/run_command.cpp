@@ -333,6 +333,7 @@ int RunRun(const RunCommandOptions& given, DriverContext& context) {
   bt::RunOptions run_options;
   run_options.tick_period = options.tick_period;
   run_options.max_time = options.max_time;
+  run_options.settle_time = 0.5;  // a released object lands before a failure is final (bt.h)
   const bt::RunResult result = bt::run(executable, backend, run_options, &observers);
 
   if (recorder) {

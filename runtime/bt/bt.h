@@ -157,6 +157,11 @@ class TickObserver {
 struct RunOptions {
   double tick_period = 0.05;  // s of backend time between ticks (20 Hz)
   double max_time = 60.0;     // s of backend time; the run stops (and halts the tree) after it
+  // s of backend time a FAILURE of the root waits before it is final: the world advances (no
+  // action runs) and the root is ticked again. An action's own effect can make its precondition
+  // false a moment before its goal is sensed (the hand opens, the block is still falling onto
+  // the tower); a physical run gives the world that moment. 0: the first FAILURE ends the run.
+  double settle_time = 0.0;
 };
 
 struct RunResult {

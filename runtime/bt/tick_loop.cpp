@@ -14,6 +14,7 @@ RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
   RunResult result;
   // Half a period of slack so that accumulated floating-point time does not drop the last tick.
   const double deadline = backend.time() + options.max_time + 0.5 * options.tick_period;
+  bool settled = false;  // the last FAILURE already waited for the world to settle
   while (true) {
     result.time = backend.time();
     result.status = context.tickOnce();
@@ -27,6 +28,13 @@ RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
       observer->onTick(
           context, TickRecord{result.ticks, result.time, result.status, &context.lastChanges()});
     }
+    if (result.status == NodeStatus::Failure && !settled && options.settle_time > 0 &&
+        backend.time() + options.settle_time < deadline) {
+      settled = true;  // once: a failure that persists after the world came to rest is final
+      backend.advance(options.settle_time);
+      continue;
+    }
+    if (result.status != NodeStatus::Failure) settled = false;
     if (!running || result.timed_out) break;
     backend.advance(options.tick_period);
   }

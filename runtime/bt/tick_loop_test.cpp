@@ -38,6 +38,32 @@ TEST_CASE("a run past its time limit stops with RUNNING and halts the running ac
   CHECK(b.log == std::vector<std::string>{"t1 start A0", "t11 halt A0"});
 }
 
+TEST_CASE("with a settle time, a FAILURE waits once for the world before it is final") {
+  // The goal (C0) is sensed one advance after its precondition (C1) failed: without settling the
+  // run fails at tick 1; with it, the world advances and the next tick sees the goal.
+  ScriptedBackend b;
+  b.conditions[0] = {false, true};
+  b.conditions[1] = {false, false};
+  Tree tree(rfb({cond(0), rseq({cond(1), act(0)})}));
+  RunOptions options;
+  options.tick_period = 0.1;
+  CHECK(run(tree, b, options).status == NodeStatus::Failure);
+  ScriptedBackend settling;
+  settling.conditions = b.conditions;
+  options.settle_time = 0.5;
+  const RunResult result = run(tree, settling, options);
+  CHECK(result.status == NodeStatus::Success);
+  CHECK(result.time == doctest::Approx(0.5));
+  // A failure that persists after settling is final, and costs the settle time once.
+  ScriptedBackend stuck;
+  stuck.conditions[0] = {false};
+  stuck.conditions[1] = {false};
+  const RunResult failed = run(tree, stuck, options);
+  CHECK(failed.status == NodeStatus::Failure);
+  CHECK(failed.ticks == 2);
+  CHECK(failed.time == doctest::Approx(0.5));
+}
+
 TEST_CASE("a non-positive tick period is an argument error") {
   ScriptedBackend b;
   Tree tree(seq({}));
