@@ -9,8 +9,11 @@
 //   targeted trials run each type-compatible schema from starts where the literal is false;
 // - a precondition that blocks an achiever or is never reachable: the schema is tried from
 //   starts where that literal is false and the rest of pre holds; if it stays consistent, the
-//   precondition is dropped.
-// Refinement of failed verifications is the Refiner's (refiner.h).
+//   precondition is dropped, else the trials without it are read for another mode of the policy;
+// - no culprit named: the planner is asked which precondition's removal would plan more tasks.
+// Refinement of failed verifications is the Refiner's (refiner.h); this proposer adds a
+// parameter to a derived schema (extension.h) and narrows a model to the situation most
+// successes share when the refiner finds nothing (see docs/grounding.md, Phase 3).
 #include <algorithm>
 #include <set>
 

@@ -6,7 +6,9 @@
 //   else at random (the paper's "sample a scenario where pre(h) holds"), which is how a missing
 //   precondition shows up.
 // Among candidates, starts whose lifted view (the schema's literals under the binding) has been
-// tried least often come first, so successive trials cover different situations.
+// tried least often come first, so successive trials cover different situations; then states
+// the tasks' plans pass through (PoolState::reachable, planned_states.h); then bindings that
+// name what another action just made true, and among those the binding the state relates most.
 #pragma once
 
 #include <optional>
