@@ -32,7 +32,7 @@ if(TARGET btgc_check)
   target_compile_definitions(btgc_ground_test_util PRIVATE BTGC_SOURCE_ROOT="${BTGC_SOURCE_ROOT}")
 
   add_executable(btgc_ground_test ground_test_main.cpp
-    ground_test.cpp refiner_test.cpp llm_proposer_test.cpp)
+    ground_test.cpp planned_states_test.cpp refiner_test.cpp llm_proposer_test.cpp)
   target_link_libraries(btgc_ground_test PRIVATE btgc_ground btgc_ground_testing
                                                  btgc_ground_test_util nlohmann_json::nlohmann_json
                                                  PkgConfig::HTTPLIB doctest::doctest)

@@ -1,0 +1,65 @@
+// The plans' own states as trial starts (planned_states.h).
+#include "compiler/ground/planned_states.h"
+
+#include <doctest/doctest.h>
+
+#include "compiler/ground/testing/fake_trial_runner.h"
+#include "compiler/ground/testing/ground_test_util.h"
+#include "compiler/ground/testing/tabletop_world.h"
+
+namespace btgc::ground {
+namespace {
+
+const char* kBlocksWritten = R"(
+action Pick(r: arm, x: block, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x); add: Holding(r, x); del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Stack(r: arm, x: block, s: block) {
+  pre: Holding(r, x), Clear(s); add: On(x, s), HandEmpty(r); del: Holding(r, x), Clear(s);
+  policy: place_on;
+}
+)";
+
+TEST_CASE("the states the verified actions lead to from init join the pool as reachable starts") {
+  auto d = testing::checkText(testing::blocksWith(kBlocksWritten));
+  testing::TabletopWorld world(*d, {});
+  testing::FakeTrialRunner runner(world);
+  GroundOptions options;
+  GroundingContext ctx(*d, runner, options, nullptr);
+  CHECK(addPlannedStates(ctx) == 0);  // nothing verified yet: nothing to predict
+
+  for (SchemaState& s : ctx.schemas)
+    s.verified = Verified{s.schema.given(), s.schema.decl.policies.front(), {}, false};
+  const std::size_t before = ctx.pool.size();
+  PlannedStatesOptions one_step;
+  one_step.depth = 1;
+  // From the init (panda's hand empty, a, b, c, d on the table): one Pick per block.
+  CHECK(addPlannedStates(ctx, one_step) == 4);
+  REQUIRE(ctx.pool.size() == before + 4);
+  const model::TaskSet& set = ctx.taskSet(0);
+  const Atom holding_a{*d->findPredicate("Holding"),
+                       {*set.findObject(d->symbols.find("panda")), *set.findObject(d->symbols.find("a"))}};
+  const PoolState* after_pick_a = nullptr;
+  for (std::size_t i = before; i < ctx.pool.size(); ++i)
+    if (ctx.pool[i].state.holds(holding_a)) after_pick_a = &ctx.pool[i];
+  REQUIRE(after_pick_a != nullptr);
+  CHECK(after_pick_a->reachable);
+  CHECK_FALSE(after_pick_a->sensed);
+  CHECK(after_pick_a->origin == "after Pick(panda, a, table)");
+  CHECK(after_pick_a->made_true == std::vector<Atom>{holding_a});
+  const Atom on_a{*d->findPredicate("On"),
+                  {*set.findObject(d->symbols.find("a")), *set.findObject(d->symbols.find("table"))}};
+  CHECK_FALSE(after_pick_a->state.holds(on_a));
+
+  // Deeper: Stack after Pick, and nothing is added twice.
+  const std::size_t deeper = addPlannedStates(ctx);
+  CHECK(deeper > 0);
+  bool stacked = false;
+  for (const PoolState& p : ctx.pool) stacked = stacked || p.origin.find(", Stack(") != std::string::npos;
+  CHECK(stacked);
+  CHECK(addPlannedStates(ctx) == 0);
+}
+
+}  // namespace
+}  // namespace btgc::ground
