@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "runtime/arm/arm_run_context.h"
 #include "runtime/arm/hand_motion.h"
 #include "runtime/arm/ik.h"
 #include "runtime/arm/motion_primitives.h"
@@ -334,6 +335,31 @@ std::unique_ptr<PrimitiveStep> makePlaceTogether(sim::BodyIndex a, sim::BodyInde
     return true;
   });
   return std::make_unique<StagedStep>("place_together", std::move(stages));
+}
+
+bool setUpCarriedTogether(sim::World& world, const std::vector<sim::BodyIndex>& hands,
+                          sim::BodyIndex x, double lift, std::string* reason) {
+  Eigen::Isometry3d raised = world.pose(x);
+  raised.translation().z() += lift;
+  world.setObjectPose(x, raised);
+  const Eigen::Vector3d axis = longAxis(world, x).first;
+  ArmRunContext context;
+  for (sim::BodyIndex robot : hands) {
+    const Arm* arm = context.arm(world, robot, reason);
+    if (!arm) return false;
+    Eigen::Isometry3d grip = Eigen::Isometry3d::Identity();
+    grip.translation() = endGrip(world, x, baseOf(world, robot));
+    grip.linear() = acrossAxis(axis, baseOf(world, robot), grip.translation());
+    const IkResult ik = solveIk(arm->chain, arm->toBase(grip), world.q(robot));
+    if (!ik.ok) {
+      *reason = "'" + world.name(robot) + "' cannot reach its grip on '" + world.name(x) +
+                "': " + ik.reason;
+      return false;
+    }
+    world.setJointPositions(robot, ik.q);
+    world.gripWhereItIs(robot, x);
+  }
+  return true;
 }
 
 }  // namespace btgc::arm

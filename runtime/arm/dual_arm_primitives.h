@@ -6,6 +6,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "runtime/arm/primitive.h"
 
@@ -22,5 +24,12 @@ std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex
 // Both arms (holding x) carry it over s, lower it onto s's top and let go.
 std::unique_ptr<PrimitiveStep> makePlaceTogether(sim::BodyIndex a, sim::BodyIndex b,
                                                  sim::BodyIndex x, sim::BodyIndex s);
+
+// Scenario set-up (teleports, no dynamics): x raised by `lift` from where it is, and each hand's
+// arm put by inverse kinematics where lift_together grips x, near the end towards its base,
+// gripping it there — the state two arms carrying x are in. False with *reason when an arm
+// cannot reach its grip.
+bool setUpCarriedTogether(sim::World& world, const std::vector<sim::BodyIndex>& hands,
+                          sim::BodyIndex x, double lift, std::string* reason);
 
 }  // namespace btgc::arm

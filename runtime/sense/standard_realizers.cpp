@@ -58,7 +58,7 @@ bool relocate(RealizeContext& ctx, BodyIndex x, const RealizeContext::SpotTest& 
 bool realizeGrasped(RealizeContext& ctx, const SenseArgs& args, bool value) {
   sim::World& w = ctx.world();
   const BodyIndex r = args[0], x = args[1];
-  const bool held = w.holder(x) == r;
+  const bool held = w.heldObject(r) == x;  // x may be in another hand as well
   if (held == value) {
     if (held) ctx.pin(x);
     return true;

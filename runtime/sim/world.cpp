@@ -354,6 +354,29 @@ void World::placeInHand(BodyIndex robot, BodyIndex object, double yaw) {
   w.reinitialize(s);
 }
 
+void World::gripWhereItIs(BodyIndex robot, BodyIndex object) {
+  Impl& w = *impl_;
+  std::size_t r = w.robotIndex(robot);
+  if (!w.robots[r].tcp_mobod.isValid())
+    throw std::invalid_argument("robot '" + w.names[robot] + "' has no TCP link");
+  SimTK::State s = w.state();
+  w.unweldInState(s, r);
+  w.system.realize(s, SimTK::Stage::Position);
+  const double width = w.widthBetweenFingers(s, r, object);
+  RobotInstance& instance = w.robots[r];
+  for (std::size_t i = 0; i < instance.finger_mobods.size(); ++i) {
+    const SimTK::MobilizedBody& finger = w.matter.getMobilizedBody(instance.finger_mobods[i]);
+    finger.setOneQ(s, 0, std::clamp(width / 2, instance.finger_limits[i].lower, instance.finger_limits[i].upper));
+    finger.setOneU(s, 0, 0);
+  }
+  w.contact->clearAnchors(s);
+  w.reinitialize(s);
+  // After reinitialize, which keeps the grips: the elastic grip reads the poses as they are now.
+  w.gripElastically(r, object, width);
+  instance.control.gripper_command = width;
+  instance.control.width_at_last_check = width;
+}
+
 WorldStatistics World::statistics() const {
   WorldStatistics out = impl_->statistics;
   out.steps += impl_->integrator->getNumStepsTaken();

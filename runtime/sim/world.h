@@ -199,6 +199,10 @@ class World {
   // Moves the object onto the hand's grasp frame (its graspPoint at the TCP, its z axis against
   // the approach direction, yaw `yaw` about the approach axis), closes the fingers on it and welds.
   void placeInHand(BodyIndex robot, BodyIndex object, double yaw = 0);
+  // Grips the object where it is relative to the hand (its pose and the arm's are set first):
+  // the fingers closed on its width, held elastically, as a hand closing on an object another
+  // hand holds grips it. Two hands carrying one object are set up this way.
+  void gripWhereItIs(BodyIndex robot, BodyIndex object);
 
   // ---- articulated fixtures (URDF fixtures: docs/worlds.md) and switches
   struct Articulation {

@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "runtime/arm/dual_arm_primitives.h"
 #include "runtime/arm/policy_runner.h"
 #include "runtime/sense/realize.h"
 #include "runtime/sense/sense.h"
@@ -47,8 +48,11 @@ const std::string& senseName(const model::Domain& d, PredicateId p) {
 // Where each object goes, before anything moves: a support or a hand.
 struct Arrangement {
   std::map<BodyIndex, BodyIndex> support;  // object -> the body it rests on
-  std::map<BodyIndex, BodyIndex> hand;     // object -> the robot holding it
+  std::map<BodyIndex, std::vector<BodyIndex>> hands;  // object -> the robots holding it
 };
+
+// m an object two hands hold is raised above where it stood: lift_together's default height.
+constexpr double kCarriedTogetherLift = 0.10;
 
 class Arranger {
  public:
@@ -67,7 +71,11 @@ class Arranger {
     for (const GroundLiteral& l : start) {
       if (l.negated) continue;
       if (l.predicate == impl_.resting_on) a.support[body(l.args[0])] = body(l.args[1]);
-      if (l.predicate == impl_.grasped) a.hand[body(l.args[1])] = body(l.args[0]);
+      if (l.predicate == impl_.grasped) {
+        std::vector<BodyIndex>& holders = a.hands[body(l.args[1])];
+        if (std::find(holders.begin(), holders.end(), body(l.args[0])) == holders.end())
+          holders.push_back(body(l.args[0]));
+      }
       if (l.predicate == impl_.nothing_on) keep_clear.insert(body(l.args[0]));
       if (l.predicate == impl_.gripper_empty) keep_empty.insert(body(l.args[0]));
     }
@@ -79,7 +87,7 @@ class Arranger {
                  const std::set<BodyIndex>& keep_empty) {
     std::vector<BodyIndex> free;
     for (BodyIndex x : world_.bodies(model::BodyRole::Object))
-      if (!a.support.count(x) && !a.hand.count(x)) free.push_back(x);
+      if (!a.support.count(x) && !a.hands.count(x)) free.push_back(x);
     std::shuffle(free.begin(), free.end(), rng_);
     for (BodyIndex x : free) {
       std::vector<std::pair<double, std::pair<int, BodyIndex>>> options;  // weight, (kind, body)
@@ -90,7 +98,7 @@ class Arranger {
         options.push_back({region ? 0.5 : 3.0, {0, f}});
       }
       for (BodyIndex y : world_.bodies(model::BodyRole::Object)) {
-        if (y == x || keep_clear.count(y) || a.hand.count(y) || occupied(a, y) || !fits(x, y))
+        if (y == x || keep_clear.count(y) || a.hands.count(y) || occupied(a, y) || !fits(x, y))
           continue;
         if (cycles(a, x, y)) continue;
         options.push_back({1.0, {0, y}});
@@ -104,7 +112,8 @@ class Arranger {
       std::vector<double> w;
       for (auto& o : options) w.push_back(o.first);
       auto choice = options[std::discrete_distribution<std::size_t>(w.begin(), w.end())(rng_)].second;
-      (choice.first == 0 ? a.support : a.hand)[x] = choice.second;
+      if (choice.first == 0) a.support[x] = choice.second;
+      else a.hands[x] = {choice.second};
     }
   }
 
@@ -138,7 +147,8 @@ class Arranger {
   }
 
   // Puts the objects where the arrangement says, supports before what they carry, hands last.
-  // An object already resting on its support stays where the scene has it.
+  // An object already resting on its support stays where the scene has it. An object in two
+  // hands is carried between them, raised from where it stands, as lift_together leaves it.
   bool apply(const Arrangement& a, std::string& problem) {
     sense::RealizeContext ctx(world_, tolerances_, rng_());
     std::vector<BodyIndex> order;
@@ -178,7 +188,13 @@ class Arranger {
       }
       world_.setObjectPose(x, *spot);
     }
-    for (const auto& [x, r] : a.hand) world_.placeInHand(r, x);
+    for (const auto& [x, holders] : a.hands) {
+      if (holders.size() == 1) {
+        world_.placeInHand(holders.front(), x);
+      } else if (!arm::setUpCarriedTogether(world_, holders, x, kCarriedTogetherLift, &problem)) {
+        return false;
+      }
+    }
     return true;
   }
 
@@ -197,8 +213,8 @@ class Arranger {
     return false;
   }
   bool holds(const Arrangement& a, BodyIndex r) const {
-    for (const auto& [x, robot] : a.hand)
-      if (robot == r) return true;
+    for (const auto& [x, holders] : a.hands)
+      if (std::find(holders.begin(), holders.end(), r) != holders.end()) return true;
     return false;
   }
   bool cycles(const Arrangement& a, BodyIndex x, BodyIndex y) const {

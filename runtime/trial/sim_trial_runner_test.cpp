@@ -3,7 +3,9 @@
 
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "compiler/ground/ground.h"
 #include "compiler/ground/report.h"
@@ -104,6 +106,38 @@ TEST_CASE("the same request and seed give the same trial") {
   CHECK(one.start == two.start);
   CHECK(one.end == two.end);
   CHECK(one.policy_succeeded == two.policy_succeeded);
+}
+
+std::string exampleText(const std::string& file) {
+  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/" + file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_CASE("a start with the bin in both hands is set up as lifted together, and placing works") {
+  Sim sim(exampleText("storage.btg"));
+  TrialRequest r;
+  r.policy = *sim.domain->findPolicy("dual_place");
+  r.objects = {sim.object("left_franka"), sim.object("right_franka"),
+               sim.object("center_big_box"), sim.object("box_board")};
+  r.start = {sim.literal("Holding", {"left_franka", "center_big_box"}),
+             sim.literal("Holding", {"right_franka", "center_big_box"}),
+             sim.literal("InReach", {"left_franka", "box_board"}),
+             sim.literal("InReach", {"right_franka", "box_board"})};
+  r.randomize_others = true;
+  r.seed = 5;
+  TrialResult t = sim.runner->run(r);
+  for (const std::string& p : t.problems) INFO(p);
+  INFO(t.failure_reason);
+  REQUIRE(t.realized);
+  CHECK(t.start.holds(sim.atom("Holding", {"left_franka", "center_big_box"})));
+  CHECK(t.start.holds(sim.atom("Holding", {"right_franka", "center_big_box"})));
+  CHECK_FALSE(t.start.holds(sim.atom("On", {"center_big_box", "center_table"})));
+  CHECK(t.policy_succeeded);
+  CHECK(t.end.holds(sim.atom("On", {"center_big_box", "box_board"})));
+  CHECK(t.end.holds(sim.atom("HandEmpty", {"left_franka"})));
+  CHECK(t.end.holds(sim.atom("HandEmpty", {"right_franka"})));
 }
 
 void groundInSimulation(const std::string& text) {
