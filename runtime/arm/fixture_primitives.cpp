@@ -125,25 +125,49 @@ class Press : public HandMotion {
   Eigen::Vector3d target_;
 };
 
-class Tilt : public FixtureMotion {
+// Tilts the held object about its mouth. A vessel that stands upright may tip any way, and the
+// arm reaches some ways only (tipping away from the base carries a far hand out of reach, towards
+// it a near one into the arm): away from the base first, then towards it, then to either side,
+// the first that plans. A tilted vessel turns on in the plane it is tilted in (back upright too).
+class Tilt : public HandMotion {
  public:
-  Tilt(sim::BodyIndex robot, double angle) : FixtureMotion("tilt", robot), angle_(angle) {}
+  Tilt(sim::BodyIndex robot, double angle) : HandMotion("tilt", robot), angle_(angle) {}
 
  protected:
-  std::optional<std::vector<Eigen::Isometry3d>> path(const sim::World& world,
-                                                      const Eigen::Isometry3d& start,
-                                                      std::string* reason) override {
+  MotionPlan planMotion(const sim::World& world, const JointVector& q0) override {
+    MotionPlan plan;
     const auto held = world.heldObject(robot());
     if (!held) {
-      *reason = "the hand holds nothing to tilt";
-      return std::nullopt;
+      plan.reason = "the hand holds nothing to tilt";
+      return plan;
     }
+    const Eigen::Isometry3d start = arm().base * arm().chain.tipPose(q0);
     const Eigen::Vector3d pivot = world.mouthPoint(*held).value_or(start.translation());
-    Eigen::Vector3d away = pivot - world.basePose(robot()).translation();
-    away.z() = 0;
-    if (away.norm() < 1e-6) away = Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(away.normalized());
-    // The present tilt about that axis: from straight down to the tool's approach axis.
+    const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ(), tool = start.linear().col(2);
+    std::vector<Eigen::Vector3d> axes;
+    if (down.cross(tool).norm() > kUprightSine) {
+      axes.push_back(down.cross(tool).normalized());
+    } else {
+      Eigen::Vector3d away = pivot - world.basePose(robot()).translation();
+      away.z() = 0;
+      if (away.norm() < 1e-6) away = Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d tangential = Eigen::Vector3d::UnitZ().cross(away.normalized());
+      axes = {tangential, -tangential, away.normalized(), -away.normalized()};
+    }
+    for (const Eigen::Vector3d& axis : axes) {
+      MotionPlan attempt = planCartesianPath(arm().chain, q0, path(start, pivot, axis),
+                                             options().motion);
+      if (attempt.ok) return attempt;
+      if (plan.reason.empty()) plan = std::move(attempt);  // the first direction's reason
+    }
+    return plan;
+  }
+
+ private:
+  // TCP poses (base frame) turning the hand about `axis` through the pivot, from the present
+  // tilt about that axis (straight down to the tool's approach axis) to angle_.
+  std::vector<Eigen::Isometry3d> path(const Eigen::Isometry3d& start, const Eigen::Vector3d& pivot,
+                                      const Eigen::Vector3d& axis) const {
     const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ(), tool = start.linear().col(2);
     const double current = std::atan2(down.cross(tool).dot(axis), down.dot(tool));
     const double turn = angle_ - current;
@@ -154,12 +178,12 @@ class Tilt : public FixtureMotion {
       Eigen::Isometry3d pose = start;
       pose.linear() = rotation * start.linear();
       pose.translation() = pivot + rotation * (start.translation() - pivot);
-      poses.push_back(pose);
+      poses.push_back(arm().toBase(pose));
     }
     return poses;
   }
 
- private:
+  static constexpr double kUprightSine = 0.02;  // sin of ~1°: a tool this close to down is upright
   double angle_;
 };
 

@@ -30,11 +30,12 @@ sim::BodyIndex PolicyWorld::body(const std::string& name) const {
   return *found;
 }
 
-PolicyReport PolicyWorld::run(const std::string& policy, std::vector<sim::BodyIndex> objects) {
+PolicyReport PolicyWorld::run(const std::string& policy, std::vector<sim::BodyIndex> objects,
+                              std::vector<double> hyperparameters) {
   auto id = domain->findPolicy(policy);
   REQUIRE_MESSAGE(id, "no policy " << policy);
   PolicyRunner runner(*domain, *scene, domain->policies.at(*id),
-                      PolicyBinding{std::move(objects), {}});
+                      PolicyBinding{std::move(objects), std::move(hyperparameters)});
   PolicyReport report = runner.runToCompletion(*world);
   MESSAGE(describe(report));
   return report;

@@ -24,9 +24,10 @@ struct PolicyWorld {
   // Fails the test when the source has errors or its scene does not build.
   PolicyWorld(const std::string& name, const std::string& source);
   sim::BodyIndex body(const std::string& name) const;
-  // Runs the named policy template to completion (defaults for its hyperparameters) and prints
-  // the report into the test log.
-  PolicyReport run(const std::string& policy, std::vector<sim::BodyIndex> objects);
+  // Runs the named policy template to completion (its hyperparameters' defaults unless given)
+  // and prints the report into the test log.
+  PolicyReport run(const std::string& policy, std::vector<sim::BodyIndex> objects,
+                   std::vector<double> hyperparameters = {});
 };
 
 }  // namespace btgc::arm::testing
