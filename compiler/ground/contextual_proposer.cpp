@@ -36,6 +36,9 @@ namespace {
 constexpr std::size_t kProbeTrials = 8;      // first evidence for a schema with holes
 constexpr std::size_t kTargetedTrials = 4;   // per schema and needed literal
 constexpr std::size_t kContextBudget = 32;   // trials per feedback cycle for context work
+// Trials without a precondition that must have run before it is dropped: in the simulation most
+// starts of a strange situation do not set up, and one lucky trial is no evidence.
+constexpr std::size_t kMinRelaxEvidence = 2;
 
 bool hasWildcard(const Literal& l) {
   return std::any_of(l.args.begin(), l.args.end(),
@@ -187,6 +190,13 @@ class ContextualProposer : public ModelProposer {
 
   // ---- evidence for one schema
 
+  // Tried, and no trial's policy ran through.
+  bool neverRanThrough(const GroundingContext& ctx, std::uint32_t schema) const {
+    const std::vector<LiftedTrial>& trials = ctx.lifted(schema);
+    return !trials.empty() &&
+           std::none_of(trials.begin(), trials.end(), [](const LiftedTrial& t) { return t.ran(); });
+  }
+
   std::size_t effectiveTrials(const GroundingContext& ctx, std::uint32_t schema) const {
     std::size_t n = 0;
     for (const LiftedTrial& t : ctx.lifted(schema))
@@ -197,7 +207,7 @@ class ContextualProposer : public ModelProposer {
   // Runs `count` trials of the schema's first template from starts where `holds` holds.
   std::size_t probe(GroundingContext& ctx, std::uint32_t schema, std::size_t count,
                     const std::vector<Literal>& holds, const std::vector<ObjectIndex>& partial,
-                    const std::string& purpose) {
+                    const std::string& purpose, bool created_first = false) {
     SchemaState& s = ctx.schemas[schema];
     if (s.schema.decl.policies.empty()) return 0;
     model::PolicyId policy = s.schema.decl.policies.front();
@@ -206,6 +216,7 @@ class ContextualProposer : public ModelProposer {
     q.holds = holds;
     q.partial = partial;
     q.count = count;
+    q.created_first = created_first;
     std::vector<TrialPlan> plans;
     for (const Start& st : chooseStarts(ctx, q, ctx.rng)) {
       TrialPlan p;
@@ -343,7 +354,9 @@ class ContextualProposer : public ModelProposer {
     if (!m || (stale && blind)) {
       std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
                                                           : s.schema.given().pre;
-      probe(ctx, schema, kProbeTrials, holds, {}, "probe");
+      // A policy that never ran through (a two-arm place from the initial state) starts where
+      // another action's trials left the objects it is given.
+      probe(ctx, schema, kProbeTrials, holds, {}, "probe", neverRanThrough(ctx, schema));
       m = induced(ctx, schema, s.required_add, &why);
     }
     if (!m) {
@@ -560,7 +573,8 @@ class ContextualProposer : public ModelProposer {
     std::size_t consistent = 0;
     for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
     const std::string name = s.schema.name(ctx.domain);
-    if (!judged.empty() && double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
+    if (judged.size() >= kMinRelaxEvidence &&
+        double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
       ctx.refinements.push_back({name, "dropped precondition", text,
                                  name + " ended consistent in " + std::to_string(consistent) + "/" +
                                      std::to_string(judged.size()) + " trials started where " + text +

@@ -1,8 +1,12 @@
 // The plans' own states as trial starts (planned_states.h).
 #include "compiler/ground/planned_states.h"
 
+#include <algorithm>
+#include <random>
+
 #include <doctest/doctest.h>
 
+#include "compiler/ground/start_states.h"
 #include "compiler/ground/testing/fake_trial_runner.h"
 #include "compiler/ground/testing/ground_test_util.h"
 #include "compiler/ground/testing/tabletop_world.h"
@@ -59,6 +63,39 @@ TEST_CASE("the states the verified actions lead to from init join the pool as re
   for (const PoolState& p : ctx.pool) stacked = stacked || p.origin.find(", Stack(") != std::string::npos;
   CHECK(stacked);
   CHECK(addPlannedStates(ctx) == 0);
+}
+
+TEST_CASE("a policy that never ran through starts first where another action left its objects") {
+  auto d = testing::checkText(testing::blocksWith(kBlocksWritten));
+  testing::TabletopWorld world(*d, {});
+  testing::FakeTrialRunner runner(world);
+  GroundOptions options;
+  GroundingContext ctx(*d, runner, options, nullptr);
+  const model::TaskSet& set = ctx.taskSet(0);
+  auto object = [&](const char* name) { return *set.findObject(d->symbols.find(name)); };
+  const Atom holding_a{*d->findPredicate("Holding"), {object("panda"), object("a")}};
+  // The end of a Pick trial: a in the hand, the rest as in the init.
+  State after_pick = ctx.pool.front().state;
+  after_pick.erase(Atom{*d->findPredicate("HandEmpty"), {object("panda")}});
+  after_pick.erase(Atom{*d->findPredicate("On"), {object("a"), object("table")}});
+  after_pick.insert(holding_a);
+  REQUIRE(ctx.addPool(0, after_pick, "end of trial 3", true, {holding_a}));
+
+  StartQuery q;
+  q.schema = 1;  // Stack(r, x, s)
+  REQUIRE(ctx.schemas[q.schema].schema.name(ctx.domain) == "Stack");
+  q.count = 1;
+  q.random_fraction = 0;
+  std::mt19937_64 rng(1);
+  const std::vector<Start> usual = chooseStarts(ctx, q, rng);
+  REQUIRE(usual.size() == 1);
+  CHECK(usual.front().origin == "init");  // reachable first
+  q.created_first = true;
+  const std::vector<Start> created = chooseStarts(ctx, q, rng);
+  REQUIRE(created.size() == 1);
+  CHECK(created.front().origin == "end of trial 3");
+  const std::vector<model::ObjectIndex>& b = created.front().binding;
+  CHECK(std::find(b.begin(), b.end(), object("a")) != b.end());  // it names what the hand holds
 }
 
 }  // namespace

@@ -104,8 +104,10 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
     }
   }
   // One candidate per situation (the least tried first, then the richest).
-  std::sort(pooled.begin(), pooled.end(), [](const Candidate& a, const Candidate& b) {
+  const bool created_first = query.created_first;
+  std::sort(pooled.begin(), pooled.end(), [created_first](const Candidate& a, const Candidate& b) {
     if (a.tried != b.tried) return a.tried < b.tried;
+    if (created_first && (a.relevance > 0) != (b.relevance > 0)) return a.relevance > 0;
     if (a.reachable != b.reachable) return a.reachable;
     if (a.relevance != b.relevance) return a.relevance > b.relevance;
     if (a.richness != b.richness) return a.richness > b.richness;
@@ -173,6 +175,10 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       const Candidate &a = from[i], &b = from[*best];
       if (a.tried != b.tried) {
         if (a.tried < b.tried) best = i;
+        continue;
+      }
+      if (created_first && (a.relevance > 0) != (b.relevance > 0)) {
+        if (a.relevance > 0) best = i;
         continue;
       }
       if (a.reachable != b.reachable) {

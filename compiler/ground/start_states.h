@@ -27,6 +27,10 @@ struct StartQuery {
   std::uint32_t task_set = model::kNone;   // kNone: any task set
   std::size_t count = 1;
   double random_fraction = 0.5;            // share of random scenarios among the starts
+  // Situations another action's trial created that name the binding's objects (both arms holding
+  // the bin, for a two-arm place) before the reachable ones: for a policy that has not run
+  // through from any start yet, which from the initial state does nothing.
+  bool created_first = false;
 };
 
 struct Start {
