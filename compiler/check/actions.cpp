@@ -86,22 +86,10 @@ class ActionChecker {
       out.args.push_back(term.value_or(Term{}));
       arg_types.push_back(type);
     }
-    auto predicate = ctx_.find(lit.predicate.text, DeclKind::Predicate);
-    if (!predicate) {
-      unknown_.add(DiagnosticKind::UnknownPredicate, lit.predicate,
-                   ctx_.namesOf(DeclKind::Predicate), {},
-                   ctx_.otherKindHint(lit.predicate.text, DeclKind::Predicate));
-      return std::nullopt;
-    }
+    auto predicate = ctx_.resolveLiteralPredicate(lit, unknown_);
+    if (!predicate) return std::nullopt;
     out.predicate = *predicate;
     const model::Predicate& p = ctx_.domain.predicates[*predicate];
-    if (lit.args.size() != p.params.size()) {
-      ctx_.diags.report(DiagnosticKind::ArityMismatch, lit.span,
-                        {"predicate", lit.predicate.text, std::to_string(p.params.size()),
-                         std::to_string(lit.args.size())})
-          .notes.push_back({p.span, "declared here"});
-      return std::nullopt;
-    }
     for (std::size_t i = 0; i < lit.args.size(); ++i) {
       if (ctx_.compatible(arg_types[i], p.params[i].type.object_type)) continue;
       ctx_.diags.report(DiagnosticKind::TypeMismatch, lit.args[i].name.span,

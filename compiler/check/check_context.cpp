@@ -176,6 +176,25 @@ std::optional<ParamType> CheckContext::resolveParamType(const ast::Name& name,
   return ParamType{true, t, ValueKind::Scalar};
 }
 
+std::optional<model::PredicateId> CheckContext::resolveLiteralPredicate(const ast::Literal& lit,
+                                                                        UnknownNames& unknown) {
+  auto predicate = find(lit.predicate.text, DeclKind::Predicate);
+  if (!predicate) {
+    unknown.add(DiagnosticKind::UnknownPredicate, lit.predicate, namesOf(DeclKind::Predicate), {},
+                otherKindHint(lit.predicate.text, DeclKind::Predicate));
+    return std::nullopt;
+  }
+  const model::Predicate& p = domain.predicates[*predicate];
+  if (lit.args.size() != p.params.size()) {
+    diags.report(DiagnosticKind::ArityMismatch, lit.span,
+                 {"predicate", lit.predicate.text, std::to_string(p.params.size()),
+                  std::to_string(lit.args.size())})
+        .notes.push_back({p.span, "declared here"});
+    return std::nullopt;
+  }
+  return *predicate;
+}
+
 std::vector<model::Parameter> CheckContext::resolveParams(const std::vector<ast::Param>& params,
                                                           bool values_allowed,
                                                           UnknownNames& unknown) {

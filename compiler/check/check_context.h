@@ -126,6 +126,10 @@ struct CheckContext {
   // A primitive parameter's type: an object type or a value kind.
   std::optional<model::ParamType> resolveParamType(const ast::Name& name, bool values_allowed,
                                                    UnknownNames& unknown);
+  // The predicate a literal names, with as many arguments as it declares: an unknown name is
+  // E032 (through `unknown`), a wrong count E041 with the declaration as a note.
+  std::optional<model::PredicateId> resolveLiteralPredicate(const ast::Literal& lit,
+                                                            UnknownNames& unknown);
   // Parameters of a declaration; duplicate names are E030. Unresolved types become kErrorType.
   std::vector<model::Parameter> resolveParams(const std::vector<ast::Param>& params,
                                               bool values_allowed, UnknownNames& unknown);

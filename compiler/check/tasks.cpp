@@ -75,22 +75,10 @@ class GroundLiteralChecker {
       }
       out.args.push_back(*index);
     }
-    auto predicate = ctx_.find(lit.predicate.text, DeclKind::Predicate);
-    if (!predicate) {
-      unknown_.add(DiagnosticKind::UnknownPredicate, lit.predicate,
-                   ctx_.namesOf(DeclKind::Predicate), {},
-                   ctx_.otherKindHint(lit.predicate.text, DeclKind::Predicate));
-      return std::nullopt;
-    }
+    auto predicate = ctx_.resolveLiteralPredicate(lit, unknown_);
+    if (!predicate) return std::nullopt;
     out.predicate = *predicate;
     const model::Predicate& p = ctx_.domain.predicates[*predicate];
-    if (lit.args.size() != p.params.size()) {
-      ctx_.diags.report(DiagnosticKind::ArityMismatch, lit.span,
-                        {"predicate", lit.predicate.text, std::to_string(p.params.size()),
-                         std::to_string(lit.args.size())})
-          .notes.push_back({p.span, "declared here"});
-      return std::nullopt;
-    }
     if (!ok) return std::nullopt;
     for (std::size_t i = 0; i < out.args.size(); ++i) {
       const model::Object& o = set_.objects[out.args[i]];

@@ -25,12 +25,17 @@ action Stack(r: arm, x: block, s: block) {
 }
 )";
 
-TEST_CASE("the states the verified actions lead to from init join the pool as reachable starts") {
-  auto d = testing::checkText(testing::blocksWith(kBlocksWritten));
-  testing::TabletopWorld world(*d, {});
-  testing::FakeTrialRunner runner(world);
+// Blocks with written models, grounded against the tabletop world.
+struct BlocksContext {
+  std::shared_ptr<const model::Domain> d = testing::checkText(testing::blocksWith(kBlocksWritten));
+  testing::TabletopWorld world{*d, {}};
+  testing::FakeTrialRunner runner{world};
   GroundOptions options;
-  GroundingContext ctx(*d, runner, options, nullptr);
+  GroundingContext ctx{*d, runner, options, nullptr};
+};
+
+TEST_CASE_FIXTURE(BlocksContext,
+                  "the states the verified actions lead to from init join the pool as reachable starts") {
   CHECK(addPlannedStates(ctx) == 0);  // nothing verified yet: nothing to predict
 
   for (SchemaState& s : ctx.schemas)
@@ -65,12 +70,8 @@ TEST_CASE("the states the verified actions lead to from init join the pool as re
   CHECK(addPlannedStates(ctx) == 0);
 }
 
-TEST_CASE("a policy that never ran through starts first where another action left its objects") {
-  auto d = testing::checkText(testing::blocksWith(kBlocksWritten));
-  testing::TabletopWorld world(*d, {});
-  testing::FakeTrialRunner runner(world);
-  GroundOptions options;
-  GroundingContext ctx(*d, runner, options, nullptr);
+TEST_CASE_FIXTURE(BlocksContext,
+                  "a policy that never ran through starts first where another action left its objects") {
   const model::TaskSet& set = ctx.taskSet(0);
   auto object = [&](const char* name) { return *set.findObject(d->symbols.find(name)); };
   const Atom holding_a{*d->findPredicate("Holding"), {object("panda"), object("a")}};
