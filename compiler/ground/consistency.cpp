@@ -7,15 +7,6 @@ namespace btgc::ground {
 using model::Literal;
 using model::Term;
 
-namespace {
-
-bool hasWildcard(const Literal& l) {
-  return std::any_of(l.args.begin(), l.args.end(),
-                     [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
-}
-
-}  // namespace
-
 std::vector<Atom> groundClause(const model::Domain& domain, const model::TaskSet& set,
                                const std::vector<Literal>& clause,
                                const std::vector<model::ObjectIndex>& binding, const State& state,

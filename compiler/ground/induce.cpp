@@ -11,17 +11,9 @@ using Bits = std::vector<bool>;
 
 namespace {
 
-bool hasWildcard(const Literal& l) {
-  return std::any_of(l.args.begin(), l.args.end(),
-                     [](const Term& t) { return t.kind == Term::Kind::Wildcard; });
-}
-
 // A change on exactly one object the action does not bind: the pattern an extra parameter of
 // a derived schema would bind.
-bool singleWildcard(const Pattern& p) {
-  return std::count_if(p.args.begin(), p.args.end(),
-                       [](const Term& t) { return t.kind == Term::Kind::Wildcard; }) == 1;
-}
+bool singleWildcard(const Pattern& p) { return wildcardCount(p) == 1; }
 
 // The effect signature a trial is grouped by.
 struct Signature {
@@ -254,7 +246,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   for (std::size_t seed = 0; seed < ordered.size(); ++seed) {
     std::vector<std::size_t> focus = ordered[seed];
     std::optional<Learned> learned = learn(schema, space, trials, focus);
-    if (!learned || learned->model.add.empty() && learned->model.del.empty()) continue;
+    if (!learned || (learned->model.add.empty() && learned->model.del.empty())) continue;
     if (!addsRequired(learned->model)) continue;
     // Merge other groups in while the add effects stay and nothing new contradicts.
     for (std::size_t other = 0; other < ordered.size(); ++other) {

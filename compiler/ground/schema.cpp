@@ -41,6 +41,12 @@ bool contains(const std::vector<Literal>& list, const Literal& lit) {
   return std::any_of(list.begin(), list.end(), [&](const Literal& l) { return sameLiteral(l, lit); });
 }
 
+std::size_t wildcardCount(const Literal& lit) {
+  return static_cast<std::size_t>(
+      std::count_if(lit.args.begin(), lit.args.end(),
+                    [](const model::Term& t) { return t.kind == model::Term::Kind::Wildcard; }));
+}
+
 bool ActionModel::operator==(const ActionModel& o) const {
   auto same = [](const std::vector<Literal>& a, const std::vector<Literal>& b) {
     if (a.size() != b.size()) return false;
