@@ -1,6 +1,7 @@
 // Pass 4: scenes. Each item becomes a model::SceneBody: type, shape (sizes in metres, or a URDF
 // file that must exist), pose, mass and the properties of scene_properties.h.
 #include <algorithm>
+#include <iterator>
 
 #include "compiler/check/load.h"
 #include "compiler/check/quantity.h"
@@ -35,13 +36,16 @@ struct ShapeRule {
   const char* name;
   Shape::Kind kind;
   std::size_t arity;
+  const char* signature;  // for the hint of an unknown shape
 };
 constexpr ShapeRule kShapes[] = {
-    {"box", Shape::Kind::Box, 3},       {"cylinder", Shape::Kind::Cylinder, 2},
-    {"sphere", Shape::Kind::Sphere, 1}, {"region", Shape::Kind::Region, 2},
-    {"urdf", Shape::Kind::Urdf, 1},
+    {"box", Shape::Kind::Box, 3, "box(x, y, z)"},
+    {"cylinder", Shape::Kind::Cylinder, 2, "cylinder(radius, height)"},
+    {"sphere", Shape::Kind::Sphere, 1, "sphere(radius)"},
+    {"region", Shape::Kind::Region, 2, "region(x, y)"},
+    {"urdf", Shape::Kind::Urdf, 1, "urdf(\"path\")"},
     // An open-top bin: a box's outline with a floor and four walls of the fourth size.
-    {"bin", Shape::Kind::Box, 4},
+    {"bin", Shape::Kind::Box, 4, "bin(x, y, z, wall)"},
 };
 
 // A bin's wall must leave an interior: thinner than half its narrower side and than its height.
@@ -85,15 +89,16 @@ std::optional<std::string> resolveUrdf(CheckContext& ctx, const ast::StringExpr&
 bool checkShape(CheckContext& ctx, const ast::CallExpr& call, Shape& shape) {
   const ShapeRule* rule = nullptr;
   std::vector<std::string> names;
+  std::string signatures;
   for (const ShapeRule& r : kShapes) {
     if (call.callee.text == r.name) rule = &r;
     names.push_back(r.name);
+    signatures += std::string(signatures.empty() ? "" : &r == std::end(kShapes) - 1 ? " and " : ", ") +
+                  r.signature;
   }
   if (!rule) {
     UnknownNames unknown(ctx.diags);
-    unknown.add(DiagnosticKind::UnknownShape, call.callee, names, {},
-                "shapes are box(x, y, z), cylinder(radius, height), sphere(radius), "
-                "region(x, y) and urdf(\"path\")");
+    unknown.add(DiagnosticKind::UnknownShape, call.callee, names, {}, "shapes are " + signatures);
     return false;
   }
   shape.kind = rule->kind;

@@ -58,6 +58,9 @@ scene s {
   INFO(c.dump());
   REQUIRE(c.codes() == std::vector<std::string>{"E054", "E041", "E044", "E044"});
   CHECK(c.first("E054")->message == "unknown shape 'cube'");
+  CHECK(c.first("E054")->hint ==
+        "shapes are box(x, y, z), cylinder(radius, height), sphere(radius), region(x, y), "
+        "urdf(\"path\") and bin(x, y, z, wall)");
   CHECK(c.first("E041")->message == "shape 'box' takes 3 argument(s), 2 given");
 }
 
