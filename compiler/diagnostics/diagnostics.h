@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -61,16 +62,17 @@ std::string formatMessage(DiagnosticKind kind, const std::vector<std::string>& a
 
 class DiagnosticSink {
  public:
-  // Returns the stored diagnostic so the caller can add a hint, notes or fixes.
+  // Returns the stored diagnostic so the caller can add a hint, notes or fixes; the reference
+  // stays valid while more are reported (a deque does not move its elements when it grows).
   Diagnostic& report(DiagnosticKind kind, Span span, std::vector<std::string> args = {});
-  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  const std::deque<Diagnostic>& diagnostics() const { return diagnostics_; }
   std::size_t errorCount() const;
   bool hasErrors() const { return errorCount() > 0; }
   // Stable order for output: by file, then offset, then insertion.
   void sortByLocation();
 
  private:
-  std::vector<Diagnostic> diagnostics_;
+  std::deque<Diagnostic> diagnostics_;
 };
 
 }  // namespace btgc

@@ -32,7 +32,7 @@ std::unique_ptr<Analysis> Analyze(const std::string& path, std::int64_t version,
   analysis->root = analysis->files.empty() ? analysis->sources.find(fs.normalize(path))
                                            : analysis->files.front().file;
   diagnostics.sortByLocation();
-  analysis->diagnostics = diagnostics.diagnostics();
+  analysis->diagnostics.assign(diagnostics.diagnostics().begin(), diagnostics.diagnostics().end());
   analysis->index = SymbolIndex(analysis->files, analysis->sources);
   return analysis;
 }

@@ -58,5 +58,26 @@ TEST_CASE("above and place_point") {
   CHECK(near(*placePoint(context, a, c, &error), {0.45, 0.1, 0.06}, 1e-6));
 }
 
+TEST_CASE("place_point on a table is the free spot nearest its centre") {
+  SceneBuilder b;
+  const sim::BodyIndex panda = b.robot("panda", {0, 0, 0});
+  const sim::BodyIndex table = b.table();  // 1.0 x 1.2 m, its top's centre at (0.5, 0)
+  const sim::BodyIndex held = b.block("held", {0.3, 0.3, 0.02});
+  const sim::BodyIndex other = b.block("other", {0.2, -0.4, 0.02});
+  auto world = sim::testing::buildWorld(b);
+  const EvaluationContext context{*world, b.domain, b.scene};
+  std::string error;
+  world->placeInHand(panda, held);
+  // Nothing near the centre: the centre.
+  const Eigen::Vector3d centre = *placePoint(context, held, table, &error);
+  CHECK((centre.head<2>() - Eigen::Vector2d(0.5, 0)).norm() < 1e-6);
+  // A block standing there: 4 cm blocks have outlines 2.83 cm round and keep 1 cm apart (6.66 cm
+  // between centres), so the first ring of spots (2 cm apart) with room is the one at 8 cm.
+  world->setObjectPose(other, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0.02)));
+  const Eigen::Vector3d beside = *placePoint(context, held, table, &error);
+  CHECK((beside - centre).head<2>().norm() == doctest::Approx(0.08));
+  CHECK(beside.z() == doctest::Approx(centre.z()));
+}
+
 }  // namespace
 }  // namespace btgc::arm
