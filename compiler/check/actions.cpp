@@ -13,18 +13,6 @@ namespace {
 enum class Clause : std::uint8_t { Pre, Add, Del };
 const char* clauseName(Clause c) { return c == Clause::Pre ? "pre" : c == Clause::Add ? "add" : "del"; }
 
-bool sameTerms(const model::Literal& a, const model::Literal& b) {
-  if (a.predicate != b.predicate || a.negated != b.negated || a.args.size() != b.args.size())
-    return false;
-  for (std::size_t i = 0; i < a.args.size(); ++i) {
-    const Term &x = a.args[i], &y = b.args[i];
-    if (x.kind != y.kind || (x.kind == Term::Kind::Param && x.param != y.param) ||
-        (x.kind == Term::Kind::Constant && x.constant != y.constant))
-      return false;
-  }
-  return true;
-}
-
 class ActionChecker {
  public:
   ActionChecker(CheckContext& ctx, const ast::ActionDecl& decl, model::ActionSchema& action)
@@ -55,7 +43,7 @@ class ActionChecker {
       if (!checked) continue;
       bool repeated = false;
       for (const model::Literal& earlier : set.literals)
-        if (sameTerms(earlier, *checked)) {
+        if (earlier.negated == checked->negated && model::sameAtomPattern(earlier, *checked)) {
           ctx_.diags.report(DiagnosticKind::DuplicateClause, lit.span,
                             {ctx_.text(lit.span), decl_.name.text})
               .notes.push_back({earlier.span, "first written here"});

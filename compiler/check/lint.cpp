@@ -50,17 +50,6 @@ class LintReporter {
   std::set<std::tuple<FileId, std::uint32_t, DiagnosticKind>> suppressed_;
 };
 
-bool sameLiteral(const Literal& a, const Literal& b) {
-  if (a.predicate != b.predicate || a.args.size() != b.args.size()) return false;
-  for (std::size_t i = 0; i < a.args.size(); ++i) {
-    const Term &x = a.args[i], &y = b.args[i];
-    if (x.kind != y.kind || (x.kind == Term::Kind::Param && x.param != y.param) ||
-        (x.kind == Term::Kind::Constant && x.constant != y.constant))
-      return false;
-  }
-  return true;
-}
-
 class Linter {
  public:
   Linter(const Domain& d, const std::vector<ast::File>& files, const SourceMap* sources,
@@ -92,7 +81,7 @@ class Linter {
   void addDeleteOverlap(const ActionSchema& a) {
     for (const Literal& add : a.add.literals)
       for (const Literal& del : a.del.literals)
-        if (sameLiteral(add, del))
+        if (model::sameAtomPattern(add, del))
           if (Diagnostic* w = out_.report(DiagnosticKind::AddDeleteOverlap, add.span,
                                           {d_.toString(add, a), name(a.name)})) {
             w->notes.push_back({del.span, "deleted here"});

@@ -142,4 +142,15 @@ std::string Domain::toString(const Literal& lit, const ActionSchema& action) con
   return out + ")";
 }
 
+bool sameAtomPattern(const Literal& a, const Literal& b) {
+  if (a.predicate != b.predicate || a.args.size() != b.args.size()) return false;
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    const Term &x = a.args[i], &y = b.args[i];
+    if (x.kind != y.kind || (x.kind == Term::Kind::Param && x.param != y.param) ||
+        (x.kind == Term::Kind::Constant && x.constant != y.constant))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace btgc::model

@@ -102,6 +102,10 @@ struct Literal {
   Span span;
 };
 
+// The same predicate over the same terms (a parameter or a constant, which one); the sign and
+// the spans are not compared.
+bool sameAtomPattern(const Literal& a, const Literal& b);
+
 // pre/add/del: a hole (`?`, to be proposed by grounding) or a list of literals.
 struct LiteralSet {
   bool hole = false;

@@ -8,20 +8,12 @@
 #include <functional>
 #include <limits>
 
+#include "runtime/arm/urdf_pose.h"
+
 namespace btgc::arm {
 namespace {
 
 using Placed = CollisionWatch::Placed;
-
-Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-  x.linear() =
-      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-          .normalized()
-          .toRotationMatrix();
-  x.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return x;
-}
 
 // Signed distance from a point to a box: negative inside (minus the depth to the nearest face).
 double boxDistance(const Eigen::Vector3d& p, const Placed& box) {

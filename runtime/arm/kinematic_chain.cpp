@@ -7,18 +7,10 @@
 #include <cmath>
 #include <utility>
 
+#include "runtime/arm/urdf_pose.h"
+
 namespace btgc::arm {
 namespace {
-
-Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-  x.linear() =
-      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-          .normalized()
-          .toRotationMatrix();
-  x.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return x;
-}
 
 // The motion of one joint at value `q`, in its own frame.
 Eigen::Isometry3d jointMotion(const ChainJoint& joint, double q) {
