@@ -85,19 +85,21 @@ class ContextualProposer : public ModelProposer {
     return n;
   }
 
-  // Runs `count` trials of the schema's first template from starts where `holds` holds.
-  std::size_t probe(GroundingContext& ctx, std::uint32_t schema, std::size_t count,
-                    const std::vector<Literal>& holds, const std::vector<ObjectIndex>& partial,
-                    const std::string& purpose, bool created_first = false) {
+  static StartQuery startsWhere(std::uint32_t schema, std::size_t count,
+                                std::vector<Literal> holds) {
+    StartQuery q;
+    q.schema = schema;
+    q.count = count;
+    q.holds = std::move(holds);
+    return q;
+  }
+
+  // Runs q.count trials of the schema's first template from the starts q asks for.
+  std::size_t probe(GroundingContext& ctx, const StartQuery& q, const std::string& purpose) {
+    const std::uint32_t schema = q.schema;
     SchemaState& s = ctx.schemas[schema];
     if (s.schema.decl.policies.empty()) return 0;
     model::PolicyId policy = s.schema.decl.policies.front();
-    StartQuery q;
-    q.schema = schema;
-    q.holds = holds;
-    q.partial = partial;
-    q.count = count;
-    q.created_first = created_first;
     std::vector<TrialPlan> plans;
     for (const Start& st : chooseStarts(ctx, q, ctx.rng)) {
       TrialPlan p;
@@ -140,7 +142,9 @@ class ContextualProposer : public ModelProposer {
                                                           : s.schema.given().pre;
       // A policy that never ran through (a two-arm place from the initial state) starts where
       // another action's trials left the objects it is given.
-      probe(ctx, schema, kProbeTrials, holds, {}, "probe", neverRanThrough(ctx, schema));
+      StartQuery q = startsWhere(schema, kProbeTrials, holds);
+      q.created_first = neverRanThrough(ctx, schema);
+      probe(ctx, q, "probe");
       m = inducedModel(ctx, schema, s.required_add, &why);
     }
     if (!m) {
@@ -228,8 +232,10 @@ class ContextualProposer : public ModelProposer {
       bool seen = false;
       for (const std::vector<Literal>& holds : experimentStarts(ctx, o.schema, o.lifted)) {
         if (budget < kTargetedTrials / 2 || ctx.stopRequested()) break;
-        budget -= probe(ctx, o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials,
-                        holds, o.partial, "achieve " + ctx.domain.toString(needed, set));
+        StartQuery q =
+            startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
+        q.partial = o.partial;
+        budget -= probe(ctx, q, "achieve " + ctx.domain.toString(needed, set));
         std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
         for (const LiftedTrial& t : ctx.lifted(o.schema))
           seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
@@ -349,7 +355,10 @@ class ContextualProposer : public ModelProposer {
     opposite.negated = !opposite.negated;
     holds.push_back(opposite);
     std::size_t before = s.trials.size();
-    budget -= probe(ctx, schema, 2 * kTargetedTrials, holds, {}, "relax " + text);
+    StartQuery q = startsWhere(schema, 2 * kTargetedTrials, holds);
+    for (const model::Term& t : pre.args)
+      if (t.kind == model::Term::Kind::Param) q.balance_types.push_back(t.param);
+    budget -= probe(ctx, q, "relax " + text);
     std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
     std::vector<JudgedTrial> judged;
     for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids))
@@ -369,19 +378,20 @@ class ContextualProposer : public ModelProposer {
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
              std::to_string(judged.size()) + " trials without it";
     if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
-    if (std::optional<std::pair<std::uint32_t, model::TypeId>> split = splitType(ctx, schema, judged)) {
+    if (std::optional<TypeSplit> split = splitType(ctx, schema, judged)) {
       Schema narrowed = s.schema;
-      narrowed.decl.params[split->first].type.object_type = split->second;
-      std::string type = ctx.domain.nameOf(ctx.domain.types[split->second].name);
+      narrowed.decl.params[split->param].type.object_type = split->type;
+      std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
       narrowed.decl.name = ctx.domain.symbols.intern(name + "_" + type);
       narrowed.source = model::kNone;
       narrowed.specialized = true;
-      std::string param = ctx.domain.nameOf(s.schema.decl.params[split->first].name);
+      std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
       std::uint32_t added = ctx.addSchema(std::move(narrowed));  // `s` dangles from here on
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
-           name + " without " + text + " ended consistent in every trial where " + param + " was a " +
-               type + " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
+           name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
+               "/" + std::to_string(split->trials) + " trials where " + param + " was a " + type +
+               " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
                " trials overall",
            ctx.cycle});
       return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
@@ -419,7 +429,12 @@ class ContextualProposer : public ModelProposer {
 
   // A parameter and a narrower type under which every trial was consistent (at least two) and
   // no inconsistent trial falls.
-  std::optional<std::pair<std::uint32_t, model::TypeId>> splitType(
+  struct TypeSplit {
+    std::uint32_t param = 0;
+    model::TypeId type = model::kNone;
+    std::size_t consistent = 0, trials = 0;  // of the judged trials binding a `type` to `param`
+  };
+  std::optional<TypeSplit> splitType(
       const GroundingContext& ctx, std::uint32_t schema, const std::vector<JudgedTrial>& judged) const {
     const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
     for (std::uint32_t p = 0; p < decl.params.size(); ++p) {
@@ -432,23 +447,22 @@ class ContextualProposer : public ModelProposer {
              t = ctx.domain.types[t].parent)
           if (t != declared && ctx.domain.isSubtype(t, declared)) candidates.insert(t);
       }
-      std::optional<model::TypeId> best;
-      std::size_t best_count = 0;
+      std::optional<TypeSplit> best;
       for (model::TypeId t : candidates) {
-        std::size_t ok = 0;
-        bool clean = true;
+        std::size_t ok = 0, of_type = 0;
         for (const JudgedTrial& j : judged) {
           const model::TaskSet& set = ctx.taskSet(j.record->task_set);
           if (!ctx.domain.isSubtype(set.objects.at(j.record->binding[p]).type, t)) continue;
-          if (j.verdict.consistent) ++ok;
-          else clean = false;
+          ++of_type;
+          ok += j.verdict.consistent;
         }
-        if (clean && ok >= 2 && ok > best_count) {
-          best = t;
-          best_count = ok;
-        }
+        // The rate a model must reach to be verified, not every trial: in the physics one arrival
+        // timeout among the table's trials is noise, not evidence against the type.
+        if (ok >= 2 && double(ok) >= ctx.options.min_success_rate * double(of_type) &&
+            (!best || ok > best->consistent))
+          best = TypeSplit{p, t, ok, of_type};
       }
-      if (best) return std::make_pair(p, *best);
+      if (best) return best;
     }
     return std::nullopt;
   }

@@ -233,6 +233,9 @@ std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& pla
     const TrialRecord& stored = log.back();
     schemas[stored.schema].trials.push_back(stored.id);
     ids.push_back(stored.id);
+    if (!stored.result.realized)
+      for (const model::GroundLiteral& l : requests[i].start)
+        unrealized.insert({stored.task_set, toAtom(l), l.negated});
     if (stored.result.realized) {
       noteVocabulary(stored);
       addPool(stored.task_set, stored.result.start, "start of trial " + std::to_string(stored.id),

@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "compiler/ground/evidence.h"
@@ -104,6 +105,10 @@ class GroundingContext {
   bool admissible(const model::ActionSchema& schema, const model::Literal& literal) const;
   std::deque<TrialRecord> log;
   std::vector<PoolState> pool;
+  // Literals (task set, atom, negated) a start asked for that the runner could not set up:
+  // with none of the pool's states agreeing, a start asking for one again likely fails too
+  // (an arm's reach of the other arm's table, when neither base moves). See chooseStarts.
+  std::set<std::tuple<std::uint32_t, Atom, bool>> unrealized;
   PolicySampler sampler;
   std::vector<Refinement> refinements;
   std::vector<std::string> notes;

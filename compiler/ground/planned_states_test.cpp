@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 #include <doctest/doctest.h>
 
@@ -97,6 +98,49 @@ TEST_CASE_FIXTURE(BlocksContext,
   CHECK(created.front().origin == "end of trial 3");
   const std::vector<model::ObjectIndex>& b = created.front().binding;
   CHECK(std::find(b.begin(), b.end(), object("a")) != b.end());  // it names what the hand holds
+}
+
+TEST_CASE_FIXTURE(BlocksContext,
+                  "a relaxation's starts spread over the types of the literal's parameter") {
+  const model::TaskSet& set = ctx.taskSet(0);
+  const model::ObjectIndex table = *set.findObject(d->symbols.find("table"));
+  StartQuery q;
+  q.schema = 0;  // Pick(r, x, s): s is the table (a place) or one of four blocks
+  REQUIRE(ctx.schemas[q.schema].schema.name(ctx.domain) == "Pick");
+  q.count = 8;
+  auto onTheTable = [&](const std::vector<Start>& starts) {
+    return std::count_if(starts.begin(), starts.end(),
+                         [&](const Start& st) { return st.binding[2] == table; });
+  };
+  std::mt19937_64 rng(1);
+  // Objects not yet tried come first, so the blocks take most starts.
+  CHECK(onTheTable(chooseStarts(ctx, q, rng)) <= 2);
+  q.balance_types = {2};
+  CHECK(onTheTable(chooseStarts(ctx, q, rng)) == 4);  // as many places as blocks
+}
+
+TEST_CASE_FIXTURE(BlocksContext,
+                  "a literal no set-up managed and no state agrees with makes a start come last") {
+  const model::TaskSet& set = ctx.taskSet(0);
+  auto object = [&](const char* name) { return *set.findObject(d->symbols.find(name)); };
+  const model::PredicateId on = *d->findPredicate("On");
+  // Set-ups asked for a on the table, on b and on c, and failed. a stands on the table in the
+  // init, so only "on b" and "on c" are in doubt.
+  for (const char* s : {"table", "b", "c"})
+    ctx.unrealized.insert({0, Atom{on, {object("a"), object(s)}}, false});
+  StartQuery q;
+  q.schema = 0;  // Pick(r, x, s) with x = a, from starts where On(x, s) holds
+  q.partial = {model::kNone, object("a"), model::kNone};
+  q.holds = {model::Literal{on, {model::Term{model::Term::Kind::Param, 1, {}},
+                                 model::Term{model::Term::Kind::Param, 2, {}}}, false, {}}};
+  q.count = 2;
+  q.random_fraction = 1;
+  std::mt19937_64 rng(1);
+  const std::vector<Start> starts = chooseStarts(ctx, q, rng);
+  REQUIRE(starts.size() == 2);
+  std::set<model::ObjectIndex> supports;
+  for (const Start& st : starts) supports.insert(st.binding[2]);
+  CHECK(supports == std::set<model::ObjectIndex>{object("table"), object("d")});
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
+#include <tuple>
 
 namespace btgc::ground {
 
@@ -35,6 +37,7 @@ std::vector<bool> situation(const model::Domain& domain, const model::TaskSet& s
 struct Candidate {
   Start start;
   std::size_t tried = 0;   // earlier trials from the same situation
+  std::size_t doubtful = 0;  // literals no set-up managed and no state seen agrees with
   bool reachable = false;  // a state the tasks' plans can pass through (PoolState::reachable)
   // Atoms another action just made true that the binding names: a situation some action
   // created is where this one is likely to do something (Holding(r, src) before a pour).
@@ -124,6 +127,18 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       from_pool.push_back(std::move(c));
   }
 
+  // A literal a set-up failed to make hold, which no state seen agrees with either.
+  std::map<std::tuple<std::uint32_t, Atom, bool>, bool> doubt;
+  auto doubtful = [&](std::uint32_t t, const model::GroundLiteral& l) {
+    std::tuple<std::uint32_t, Atom, bool> key{t, toAtom(l), l.negated};
+    if (!ctx.unrealized.count(key)) return false;
+    auto [it, fresh] = doubt.try_emplace(key, true);
+    if (fresh)
+      for (const PoolState& p : ctx.pool)
+        if (p.task_set == t && p.state.holds(std::get<1>(key)) != l.negated) it->second = false;
+    return it->second;
+  };
+
   // Random scenarios: the literals under a binding, everything else left to the runner.
   std::vector<Candidate> random;
   for (auto& [t, bs] : all_bindings)
@@ -146,6 +161,7 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
         c.start.literals.push_back(std::move(g));
       }
       if (!ok) continue;
+      for (const model::GroundLiteral& l : c.start.literals) c.doubtful += doubtful(t, l);
       c.start.randomize_others = true;
       c.start.origin = "random scenario";
       c.tie = tie(rng);
@@ -158,6 +174,15 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
   for (std::size_t id : s.trials)
     for (std::size_t i = 0; i < ctx.log[id].binding.size() && i < used.size(); ++i)
       used[i].insert(ctx.log[id].binding[i]);
+  // Per balanced parameter, how many of the starts chosen so far bind an object of each type.
+  std::map<std::uint32_t, std::map<model::TypeId, std::size_t>> picked_types;
+  auto typeRepeats = [&](const Candidate& c) {
+    std::size_t n = 0;
+    const model::TaskSet& set = ctx.taskSet(c.start.task_set);
+    for (std::uint32_t i : query.balance_types)
+      if (i < c.start.binding.size()) n += picked_types[i][set.objects.at(c.start.binding[i]).type];
+    return n;
+  };
   auto novelty = [&](const Candidate& c) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < c.start.binding.size() && i < used.size(); ++i)
@@ -176,6 +201,17 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       if (a.tried != b.tried) {
         if (a.tried < b.tried) best = i;
         continue;
+      }
+      if (a.doubtful != b.doubtful) {
+        if (a.doubtful < b.doubtful) best = i;
+        continue;
+      }
+      if (!query.balance_types.empty()) {
+        std::size_t ra = typeRepeats(a), rb = typeRepeats(b);
+        if (ra != rb) {
+          if (ra < rb) best = i;
+          continue;
+        }
       }
       if (created_first && (a.relevance > 0) != (b.relevance > 0)) {
         if (a.relevance > 0) best = i;
@@ -210,6 +246,9 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
     done[*best] = true;
     const Start& st = from[*best].start;
     for (std::size_t i = 0; i < st.binding.size() && i < used.size(); ++i) used[i].insert(st.binding[i]);
+    const model::TaskSet& set = ctx.taskSet(st.task_set);
+    for (std::uint32_t i : query.balance_types)
+      if (i < st.binding.size()) ++picked_types[i][set.objects.at(st.binding[i]).type];
     return st;
   };
 

@@ -6,7 +6,10 @@
 //   else at random (the paper's "sample a scenario where pre(h) holds"), which is how a missing
 //   precondition shows up.
 // Among candidates, starts whose lifted view (the schema's literals under the binding) has been
-// tried least often come first, so successive trials cover different situations; then states
+// tried least often come first, so successive trials cover different situations; then random
+// scenarios asking for no literal a set-up already failed to arrange (GroundingContext::
+// unrealized) unless some state seen agrees with it; then, when asked, bindings that spread
+// over the types of the given parameters (StartQuery::balance_types); then states
 // the tasks' plans pass through (PoolState::reachable, planned_states.h); then bindings that
 // name what another action just made true, and among those the binding the state relates most.
 #pragma once
@@ -31,6 +34,10 @@ struct StartQuery {
   // the bin, for a two-arm place) before the reachable ones: for a policy that has not run
   // through from any start yet, which from the initial state does nothing.
   bool created_first = false;
+  // Parameters whose objects' types the starts spread over (tables and cups as the surface of a
+  // place) before anything else but the situations tried: for a relaxation, whose verdict may
+  // hold for one type only (splitType in contextual_proposer.cpp needs trials of each).
+  std::vector<std::uint32_t> balance_types;
 };
 
 struct Start {
