@@ -78,6 +78,11 @@ class ContextualProposer : public ModelProposer {
            std::none_of(trials.begin(), trials.end(), [](const LiftedTrial& t) { return t.ran(); });
   }
 
+  // Tried, and no trial that ran through changed anything (a place probed only with empty hands).
+  bool neverChanged(const GroundingContext& ctx, std::uint32_t schema) const {
+    return !ctx.lifted(schema).empty() && effectiveTrials(ctx, schema) == 0;
+  }
+
   std::size_t effectiveTrials(const GroundingContext& ctx, std::uint32_t schema) const {
     std::size_t n = 0;
     for (const LiftedTrial& t : ctx.lifted(schema))
@@ -143,7 +148,7 @@ class ContextualProposer : public ModelProposer {
       // A policy that never ran through (a two-arm place from the initial state) starts where
       // another action's trials left the objects it is given.
       StartQuery q = startsWhere(schema, kProbeTrials, holds);
-      q.created_first = neverRanThrough(ctx, schema);
+      q.created_first = neverRanThrough(ctx, schema) || neverChanged(ctx, schema);
       probe(ctx, q, "probe");
       m = inducedModel(ctx, schema, s.required_add, &why);
     }
@@ -235,6 +240,7 @@ class ContextualProposer : public ModelProposer {
         StartQuery q =
             startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
         q.partial = o.partial;
+        q.created_first = true;
         budget -= probe(ctx, q, "achieve " + ctx.domain.toString(needed, set));
         std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
         for (const LiftedTrial& t : ctx.lifted(o.schema))

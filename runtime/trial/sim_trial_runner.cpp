@@ -32,7 +32,7 @@ struct SimTrialRunner::Impl {
   std::vector<bool> sensed;                          // per predicate
   // The predicates bound to the senses the arrangement is made of (kNone when absent).
   PredicateId resting_on = model::kNone, grasped = model::kNone, nothing_on = model::kNone,
-              gripper_empty = model::kNone;
+              gripper_empty = model::kNone, in_reach = model::kNone;
 
   TrialResult run(const TrialRequest& request) const;
 };
@@ -317,13 +317,19 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
   }
   if (!realized.ok && !request.randomize_others) {
     // A closed start the set-up cannot reproduce exactly (reach of an object in the hand depends
-    // on the arm's pose, which a state does not record): reproduce the arrangement — what rests
-    // on what, what is in which hand — and the declared predicates; the sensed start says what
-    // held.
+    // on the arm's pose, which a state does not record; an object at the end of a trial stands
+    // where no set-up puts it): reproduce the arrangement — what rests on what, what is in which
+    // hand — and the declared predicates, but not the reach of movable objects (the physics
+    // decides it where the set-up puts them); the sensed start says what held.
+    auto movable = [&](ObjectIndex o) {
+      return o < set.objects.size() && set.objects[o].scene_body != model::kNone &&
+             world->role(set.objects[o].scene_body) == model::BodyRole::Object;
+    };
     std::vector<GroundLiteral> arrangement;
     for (const GroundLiteral& l : wanted) {
       bool closed = std::find(request.closed.begin(), request.closed.end(), l.predicate) !=
                     request.closed.end();
+      if (l.predicate == in_reach && std::any_of(l.args.begin(), l.args.end(), movable)) continue;
       if (closed || l.predicate == resting_on || l.predicate == grasped) arrangement.push_back(l);
     }
     world->restore(fresh);
@@ -401,6 +407,7 @@ std::unique_ptr<SimTrialRunner> SimTrialRunner::create(const model::Domain& doma
     if (sense == "grasped" && impl->grasped == model::kNone) impl->grasped = p;
     if (sense == "nothing_on" && impl->nothing_on == model::kNone) impl->nothing_on = p;
     if (sense == "gripper_empty" && impl->gripper_empty == model::kNone) impl->gripper_empty = p;
+    if (sense == "in_reach" && impl->in_reach == model::kNone) impl->in_reach = p;
   }
   return std::unique_ptr<SimTrialRunner>(new SimTrialRunner(std::move(impl)));
 }
