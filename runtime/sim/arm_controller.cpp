@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/sim/grip_force.h"
+
 namespace btgc::sim {
 namespace {
 
@@ -45,7 +47,12 @@ void ArmControlForce::calcForce(const SimTK::State& state,
   no_mobility_forces_ = 0.0;
 
   for (const RobotInstance& robot : world_.robots) {
-    if (robot.control.held && robot.tcp_mobod.isValid()) {
+    if (robot.control.held && robot.control.elastic_grip && robot.tcp_mobod.isValid()) {
+      // What the grip's spring pulls on the hand with (a wrist force sensor's reading): with two
+      // hands on one object the load each carries is not simply its share of the weight (the
+      // grips also hold the object's orientation), and the servos settled a centimetre short.
+      applied[robot.tcp_mobod] += elasticGripForceOnHand(world_, state, robot);
+    } else if (robot.control.held && robot.tcp_mobod.isValid()) {
       // The held object's weight, as if applied to the hand at the object's mass centre.
       const ObjectInstance& object = world_.object(*robot.control.held);
       const SimTK::MobilizedBody& body = matter.getMobilizedBody(object.mobod);

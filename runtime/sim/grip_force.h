@@ -12,6 +12,11 @@ namespace btgc::sim {
 inline constexpr double kGripStiffness = 3e4;         // N/m
 inline constexpr double kGripRotationStiffness = 100;  // N·m/rad
 
+// The spring-damper's spatial force on the robot's hand (about the TCP body's origin, ground
+// frame) while it holds its object elastically; zero otherwise. The object gets the opposite.
+SimTK::SpatialVec elasticGripForceOnHand(const World::Impl& world, const SimTK::State& state,
+                                         const RobotInstance& robot);
+
 class GripForce : public SimTK::Force::Custom::Implementation {
  public:
   explicit GripForce(const World::Impl& world) : world_(world) {}
