@@ -145,8 +145,9 @@ class ContextualProposer : public ModelProposer {
     if (!m || (stale && blind)) {
       std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
                                                           : s.schema.given().pre;
-      // A policy that never ran through (a two-arm place from the initial state) starts where
-      // another action's trials left the objects it is given.
+      // A policy that never ran through (a two-arm place from the initial state), or ran and
+      // never changed anything (a place probed with empty hands), starts where another action's
+      // trials left the objects it is given.
       StartQuery q = startsWhere(schema, kProbeTrials, holds);
       q.created_first = neverRanThrough(ctx, schema) || neverChanged(ctx, schema);
       probe(ctx, q, "probe");
@@ -240,6 +241,9 @@ class ContextualProposer : public ModelProposer {
         StartQuery q =
             startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
         q.partial = o.partial;
+        // The situations other actions created first: a pour for IsHalfFull(cup) needs the milk
+        // in the hand, which only the end of a Pick trial has (in the physics, random starts
+        // with an object in the hand are rare).
         q.created_first = true;
         budget -= probe(ctx, q, "achieve " + ctx.domain.toString(needed, set));
         std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
@@ -433,8 +437,8 @@ class ContextualProposer : public ModelProposer {
                                       " trials started without " + text) ? 1 : 0;
   }
 
-  // A parameter and a narrower type under which every trial was consistent (at least two) and
-  // no inconsistent trial falls.
+  // A parameter and a narrower type under which the trials were consistent often enough to
+  // verify a model (at least two of them); the type with the most consistent trials wins.
   struct TypeSplit {
     std::uint32_t param = 0;
     model::TypeId type = model::kNone;
