@@ -140,6 +140,33 @@ TEST_CASE("a start with the bin in both hands is set up as lifted together, and 
   CHECK(t.end.holds(sim.atom("HandEmpty", {"right_franka"})));
 }
 
+TEST_CASE("a closed start whose reach of a cup no set-up reproduces still sets up its arrangement") {
+  // A trial's end in Pour: the left cup on the right table, and the left arm reaching it (it had
+  // carried it there). No set-up puts the cup there within the left arm's reach, and the reach
+  // of a movable object is left to the physics: what rests where is set up, the sensed start
+  // says the rest.
+  Sim sim(exampleText("pour.btg"));
+  TrialRequest r;
+  r.start = {sim.literal("On", {"left_cup", "right_table"}),
+             sim.literal("On", {"right_cup", "right_table"}),
+             sim.literal("On", {"left_milk", "left_table"}),
+             sim.literal("On", {"right_milk", "right_table"}),
+             sim.literal("HandEmpty", {"left_franka"}),
+             sim.literal("HandEmpty", {"right_franka"}),
+             sim.literal("InReach", {"left_franka", "left_table"}),
+             sim.literal("InReach", {"right_franka", "right_table"}),
+             sim.literal("InReach", {"left_franka", "left_cup"})};
+  r.randomize_others = false;
+  r.closed = {*sim.domain->findPredicate("On"), *sim.domain->findPredicate("InReach")};
+  r.seed = 3;
+  TrialResult t = sim.runner->run(r);
+  for (const std::string& p : t.problems) INFO(p);
+  REQUIRE(t.realized);
+  CHECK(t.start.holds(sim.atom("On", {"left_cup", "right_table"})));
+  CHECK(t.start.holds(sim.atom("InReach", {"left_franka", "left_table"})));
+  CHECK_FALSE(t.start.holds(sim.atom("InReach", {"left_franka", "left_cup"})));
+}
+
 void groundInSimulation(const std::string& text) {
   Sim sim(text);
   ground::GroundOptions options;
