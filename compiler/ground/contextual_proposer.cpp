@@ -351,9 +351,7 @@ class ContextualProposer : public ModelProposer {
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) return 0;
     ActionModel relaxed = *current;
-    relaxed.pre.erase(std::remove_if(relaxed.pre.begin(), relaxed.pre.end(),
-                                     [&](const Literal& l) { return sameLiteral(l, pre); }),
-                      relaxed.pre.end());
+    erase(relaxed.pre, pre);
     std::string text = literalText(ctx.domain, s.schema.decl, pre);
     std::string relaxed_text = ctx.text(schema, relaxed);
     if (std::find(s.rejected.begin(), s.rejected.end(), relaxed_text) != s.rejected.end() ||
@@ -383,6 +381,7 @@ class ContextualProposer : public ModelProposer {
                                      std::to_string(judged.size()) + " trials started where " + text +
                                      " did not hold",
                                  ctx.cycle});
+      s.relaxed_away.push_back(pre);
       return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
     }
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
@@ -396,7 +395,10 @@ class ContextualProposer : public ModelProposer {
       narrowed.source = model::kNone;
       narrowed.specialized = true;
       std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
+      std::vector<Literal> relaxed_away = s.relaxed_away;
+      relaxed_away.push_back(pre);
       std::uint32_t added = ctx.addSchema(std::move(narrowed));  // `s` dangles from here on
+      ctx.schemas[added].relaxed_away = std::move(relaxed_away);
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
            name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
@@ -550,9 +552,7 @@ class ContextualProposer : public ModelProposer {
         if (contains(current->del, l)) continue;
         model::Domain what_if = *check.domain;
         std::vector<Literal>& pre = what_if.actions[k].pre.literals;
-        pre.erase(std::remove_if(pre.begin(), pre.end(),
-                                 [&](const Literal& p) { return sameLiteral(p, l); }),
-                  pre.end());
+        erase(pre, l);
         std::size_t solved = tasksSolved(what_if);
         if (solved > best_solved) {
           best_solved = solved;

@@ -22,6 +22,32 @@ std::vector<JudgedTrial> judgeTrials(const GroundingContext& ctx, std::uint32_t 
   return out;
 }
 
+namespace {
+
+// The atom as a pattern over the parameters: bound objects become parameters (where the type
+// fits), the others `_`; nullopt when the atom names no parameter.
+std::optional<Literal> patternOver(const model::Domain& domain, const model::ActionSchema& decl,
+                                   const Atom& a, const std::vector<ObjectIndex>& binding) {
+  const model::Predicate& pred = domain.predicates.at(a.predicate);
+  Literal p;
+  p.predicate = a.predicate;
+  bool bound = false;
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    auto it = std::find(binding.begin(), binding.end(), a.args[i]);
+    if (it != binding.end() && domain.isSubtype(decl.params[it - binding.begin()].type.object_type,
+                                                pred.params[i].type.object_type)) {
+      p.args.push_back(Term{Term::Kind::Param, static_cast<std::uint32_t>(it - binding.begin()), {}});
+      bound = true;
+    } else {
+      p.args.push_back(Term{Term::Kind::Wildcard, 0, {}});
+    }
+  }
+  if (!bound) return std::nullopt;
+  return p;
+}
+
+}  // namespace
+
 std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t schema,
                                       const ActionModel& model,
                                       const std::vector<JudgedTrial>& judged) {
@@ -32,32 +58,12 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
     Literal pattern;
   };
   std::map<std::string, Count> counts;
-  auto patternOf = [&](const Atom& a, const std::vector<ObjectIndex>& binding)
-      -> std::optional<Literal> {
-    const model::Predicate& pred = ctx.domain.predicates.at(a.predicate);
-    Literal p;
-    p.predicate = a.predicate;
-    bool bound = false;
-    for (std::size_t i = 0; i < a.args.size(); ++i) {
-      auto it = std::find(binding.begin(), binding.end(), a.args[i]);
-      if (it != binding.end() &&
-          ctx.domain.isSubtype(decl.params[it - binding.begin()].type.object_type,
-                               pred.params[i].type.object_type)) {
-        p.args.push_back(Term{Term::Kind::Param, static_cast<std::uint32_t>(it - binding.begin()), {}});
-        bound = true;
-      } else {
-        p.args.push_back(Term{Term::Kind::Wildcard, 0, {}});
-      }
-    }
-    if (!bound) return std::nullopt;
-    return p;
-  };
   for (const JudgedTrial& j : judged) {
     if (!j.verdict.consistent) continue;
     const model::TaskSet& set = ctx.taskSet(j.record->task_set);
     std::map<std::string, bool> seen_here;
     for (const Atom& a : j.verdict.undeclared_deletes) {
-      std::optional<Literal> p = patternOf(a, j.record->binding);
+      std::optional<Literal> p = patternOver(ctx.domain, decl, a, j.record->binding);
       if (!p) continue;
       std::string key = literalText(ctx.domain, decl, *p);
       if (seen_here[key]) continue;
@@ -119,6 +125,79 @@ bool mentionsPredicate(const ActionModel& m, model::PredicateId p) {
 }
 
 }  // namespace
+
+std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, std::uint32_t schema,
+                                                  const ActionModel& model) {
+  std::vector<ConditionalEffect> out;
+  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
+  std::vector<std::size_t> ids;
+  for (std::size_t id : ctx.schemas.at(schema).trials)
+    if (ctx.log.at(id).result.realized && ctx.log.at(id).result.policy_succeeded) ids.push_back(id);
+  const std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, ids);
+  // Whether an object the binding does not name matches the pattern's `_` at the trial's start.
+  auto otherMatches = [&](const Literal& pattern, const JudgedTrial& j) -> std::optional<Atom> {
+    const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+    const std::vector<ObjectIndex>& binding = j.record->binding;
+    for (const Atom& a : j.record->result.start.atoms()) {
+      if (!matches(pattern, a, binding, ctx.domain, set) || !ctx.relevant(j.record->task_set, a))
+        continue;
+      bool other = true;
+      for (std::size_t i = 0; i < pattern.args.size(); ++i)
+        if (pattern.args[i].kind == Term::Kind::Wildcard &&
+            std::find(binding.begin(), binding.end(), a.args[i]) != binding.end())
+          other = false;
+      if (other) return a;
+    }
+    return std::nullopt;
+  };
+  for (const Literal& add : model.add) {
+    if (add.negated || hasWildcard(add)) continue;
+    std::vector<const JudgedTrial*> met, unmet;
+    for (const JudgedTrial& j : judged) {
+      if (!j.verdict.applicable) continue;
+      const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+      std::optional<Atom> g = groundLiteral(add, j.record->binding, ctx.domain, set);
+      if (!g || !ctx.relevant(j.record->task_set, *g)) continue;
+      (j.record->result.end.holds(*g) ? met : unmet).push_back(&j);
+    }
+    if (met.size() < 2 || unmet.size() < 2) continue;
+    // Candidate patterns: atoms of a failure's start over one of the effect's parameters and an
+    // object the action does not bind.
+    std::map<std::string, Literal> candidates;
+    for (const JudgedTrial* j : unmet)
+      for (const Atom& a : j->record->result.start.atoms()) {
+        std::optional<Literal> p = patternOver(ctx.domain, decl, a, j->record->binding);
+        if (!p || !hasWildcard(*p)) continue;
+        bool over_effect = false;
+        for (const Term& t : p->args)
+          for (const Term& e : add.args)
+            over_effect = over_effect || (t.kind == Term::Kind::Param && e.kind == Term::Kind::Param &&
+                                          t.param == e.param);
+        if (over_effect) candidates.emplace(literalText(ctx.domain, decl, *p), *p);
+      }
+    for (const auto& [text, pattern] : candidates) {
+      std::optional<Atom> example;
+      bool separates = true;
+      for (const JudgedTrial* j : unmet) {
+        std::optional<Atom> a = otherMatches(pattern, *j);
+        if (!a) separates = false;
+        if (!example && a) example = a;
+      }
+      for (const JudgedTrial* j : met) separates = separates && !otherMatches(pattern, *j);
+      if (!separates) continue;
+      const std::string effect = literalText(ctx.domain, decl, add);
+      const JudgedTrial& first = *unmet.front();
+      out.push_back({add, pattern,
+                     ctx.domain.nameOf(decl.name) + " made " + effect + " true in " +
+                         fraction(met.size(), met.size()) + " trials where no object it does not bind was " +
+                         text + " at the start, and in 0/" + std::to_string(unmet.size()) +
+                         " where one was (" + atomText(ctx.domain, ctx.taskSet(first.record->task_set), *example) +
+                         "): the effect depends on an object the action does not name"});
+      break;
+    }
+  }
+  return out;
+}
 
 std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
                                                        std::uint32_t schema,

@@ -32,6 +32,20 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
                                       const ActionModel& model,
                                       const std::vector<JudgedTrial>& judged);
 
+// Add effects the policy achieves only when no object the action does not bind matches a pattern
+// over the effect's objects at the start: Clear(s) after a pick holds where x stood on s alone,
+// and not where a cup stood beside it (On(_, s)). A STRIPS model cannot say "unless something
+// else is there", so the safe model does not promise the effect. Judged over all the schema's
+// trials that ran through (the effect does not depend on hyperparameters); an effect needs two
+// trials that achieved it and two that did not, all separated by the pattern.
+struct ConditionalEffect {
+  model::Literal add;
+  model::Literal pattern;  // with `_` for the object the action does not bind
+  std::string evidence;
+};
+std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, std::uint32_t schema,
+                                                  const ActionModel& model);
+
 // Literals over the parameters that held at the start of every consistent trial and were false at
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start
 // where pre holds. Each comes with its evidence ("Stack(r, x, s) ended consistent in 9/9 trials

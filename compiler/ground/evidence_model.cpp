@@ -105,6 +105,9 @@ std::optional<ActionModel> inducedModel(GroundingContext& ctx, std::uint32_t sch
       for (const Pattern& p : ind.unbound_deletes)
         if (hasWildcard(p)) m.del.push_back(p);
     if (s.schema.decl.pre.hole) m = withoutImpliedPreconditions(ctx, schema, m);
+    if (s.schema.decl.add.hole)  // safe learning promises only what held in every trial covered
+      for (const ConditionalEffect& c : conditionalEffects(ctx, schema, m))
+        erase(m.add, c.add);
     canonicalize(m);
     if (why) *why = "induced from " + std::to_string(ind.focus.size()) + " trials";
     return m;
@@ -116,7 +119,8 @@ std::optional<ActionModel> inducedModel(GroundingContext& ctx, std::uint32_t sch
 // more than one kind of situation (picking from a table, and from inside a cabinet), which one
 // precondition cannot say. The literal that keeps the most consistent trials while no failure
 // starts where it holds narrows the model to one of them; the others become starts where the
-// action does not apply, not failures. Planning contexts ask for the rest later.
+// action does not apply, not failures. Planning contexts ask for the rest later. A literal the
+// schema was relaxed from is not one: trials showed it does without, and a plan needed that.
 RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t schema,
                                        const ActionModel& model,
                                        const VerificationOutcome& outcome,
@@ -136,7 +140,8 @@ RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t sche
   std::pair<bool, std::size_t> best_score{false, 0};
   std::size_t best_kept = 0;
   for (std::size_t l = 0; l < s.space.literals.size(); ++l) {
-    if (contains(model.pre, s.space.literals[l])) continue;
+    if (contains(model.pre, s.space.literals[l]) || contains(s.relaxed_away, s.space.literals[l]))
+      continue;
     if (std::any_of(bad.begin(), bad.end(), [&](const std::vector<bool>& st) { return st[l]; }))
       continue;
     auto kept = static_cast<std::size_t>(

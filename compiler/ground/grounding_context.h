@@ -40,6 +40,9 @@ struct SchemaState {
   std::vector<std::string> proposed;     // texts of every model proposed for it
   std::vector<std::string> rejected;     // texts of models whose verification failed
   std::vector<std::string> relaxations;  // relaxed models already tried
+  // Preconditions trials showed it does without (dropped, or split off with a narrower type):
+  // not to be added back by narrowing to a situation (evidence_model.h).
+  std::vector<model::Literal> relaxed_away;
   std::size_t refinements = 0;
   std::vector<model::Literal> required_add;  // literals planning contexts asked it to add
   std::vector<model::Literal> refused_add;   // ... whose models no policy matched: not again

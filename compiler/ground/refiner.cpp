@@ -101,6 +101,14 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
     change("added precondition", literalText(ctx.domain, decl, p.literal), p.evidence);
   }
 
+  // ---- conditional effects: when no literal over the parameters explains the failures, an
+  // object the action does not bind may (an add effect that needs it absent is not promised)
+  if (missing.empty())
+    for (const ConditionalEffect& c : conditionalEffects(ctx, schema, next)) {
+      erase(next.add, c.add);
+      change("removed add effect", literalText(ctx.domain, decl, c.add), c.evidence);
+    }
+
   // ---- wrong effects: nothing was ever consistent, but the policy did run through (and no
   // missing precondition explains the failures)
   if (good.empty() && missing.empty()) {
@@ -129,9 +137,7 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
       std::string text = literalText(ctx.domain, decl, lit);
       const std::size_t n = lifted.size();
       if (contains(next.add, lit) && end_true * 2 < n) {
-        next.add.erase(std::remove_if(next.add.begin(), next.add.end(),
-                                      [&](const Literal& a) { return sameLiteral(a, lit); }),
-                       next.add.end());
+        erase(next.add, lit);
         change("removed add effect", text,
                text + " was true at the end of only " + fraction(end_true, n) +
                    " trials in which the policy ran through");
@@ -142,9 +148,7 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
                    " trials and it held at the end of " + fraction(end_true, n));
       }
       if (contains(next.del, lit) && end_false * 2 < n) {
-        next.del.erase(std::remove_if(next.del.begin(), next.del.end(),
-                                      [&](const Literal& a) { return sameLiteral(a, lit); }),
-                       next.del.end());
+        erase(next.del, lit);
         change("removed delete", text,
                text + " was still true at the end of " + fraction(n - end_false, n) + " trials");
       } else if (!contains(next.del, lit) && made_false > 0 && end_false * 10 >= n * 9 &&

@@ -9,6 +9,9 @@
 // - Stale belief: an atom the policy makes false in most consistent trials but the model does
 //   not delete is added to del, with `_` for an object the action does not bind
 //   (`del: On(x, _)`).
+// - Conditional effect: when no literal over the parameters separates the failures, an add
+//   effect that held only where no unbound object matched a pattern over its objects (Clear(s)
+//   after a pick, not where a cup stood beside x: On(_, s)) is removed (contrast.h).
 // - Wrong effect: when no trial was consistent but the policy ran, add and del are corrected to
 //   what the policy did consistently (an add that never became true is dropped, a change that
 //   always happened is declared).

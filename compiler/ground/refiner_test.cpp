@@ -2,6 +2,7 @@
 // Ground(), against the symbolic tabletop, whose hidden physics has the failure each defect
 // relies on).
 #include "compiler/ground/refiner.h"
+#include "compiler/ground/contrast.h"
 #include "compiler/ground/report.h"
 
 #include <doctest/doctest.h>
@@ -276,6 +277,106 @@ tasks Storage {
   bool guessed = false;
   for (const Refinement& c : without.changes) guessed = guessed || c.kind == "added precondition";
   CHECK_FALSE(guessed);
+}
+
+// A pick clears the table only where nothing else stands on it. The model that says it always
+// does is contradicted by the trials with a second block beside x; no literal over the
+// parameters tells them apart, but the other block on s (On(_, s)) does.
+TEST_CASE("Pick whose Clear(s) held only where x stood alone: the add effect is removed") {
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain tidy;
+import "std/manipulation.btg";
+scene room {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.2m, 4cm) at (0.5, 0, -0.02);
+  fixture shelf: place = box(40cm, 40cm, 4cm) at (0.5, 0.5, 0.2);
+  object a: block = box(4cm, 4cm, 4cm) at (0.45, -0.15, 0.02) mass 0.1kg;
+  object b: block = box(4cm, 4cm, 4cm) at (0.45, -0.05, 0.02) mass 0.1kg;
+}
+tasks Tidy in room {
+  init: HandEmpty(panda), On(a, table), On(b, table);
+  task hold: goal Holding(panda, a);
+}
+action Pick(r: arm, x: block, s: place) {
+  pre: HandEmpty(r), On(x, s);
+  add: Holding(r, x), Clear(s);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+)");
+  TabletopWorld world(*domain);
+  FakeTrialRunner runner(world);
+  GroundOptions options;
+  GroundingContext ctx(*domain, runner, options, nullptr);
+  const std::uint32_t pick = 0;
+  const model::ActionSchema& decl = ctx.schemas[pick].schema.decl;
+  const model::TaskSet& set = ctx.taskSet(0);
+  auto object = [&](const std::string& name) {
+    for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
+      if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
+    FAIL("no object " << name);
+    return model::ObjectIndex{0};
+  };
+  auto atom = [&](const std::string& predicate, std::vector<model::ObjectIndex> args) {
+    model::GroundLiteral l;
+    l.predicate = *ctx.domain.findPredicate(predicate);
+    l.args = std::move(args);
+    return l;
+  };
+  const model::ObjectIndex panda = object("panda"), a = object("a"), b = object("b"),
+                           table = object("table"), shelf = object("shelf");
+  const model::PolicyId policy = decl.policies.front();
+  const std::vector<double> defaults = ctx.sampler.incumbent(pick, policy);
+  auto pickFrom = [&](model::ObjectIndex x, model::ObjectIndex other, model::ObjectIndex where) {
+    TrialPlan p;
+    p.schema = pick;
+    p.binding = {panda, x, table};
+    p.policy = policy;
+    p.hyperparameters = defaults;
+    // Both blocks are placed: nothing but the reach is left to chance (the tabletop reaches all).
+    p.start = {atom("HandEmpty", {panda}), atom("On", {x, table}), atom("On", {other, where})};
+    p.purpose = "test";
+    return p;
+  };
+  std::vector<TrialPlan> plans = {pickFrom(a, b, shelf), pickFrom(b, a, shelf)};
+  SUBCASE("with a second block on the table in two trials") {
+    plans.push_back(pickFrom(a, b, table));
+    plans.push_back(pickFrom(b, a, table));
+    ctx.run(plans);
+    for (std::size_t id : ctx.schemas[pick].trials) {
+      std::string problems = ctx.log[id].result.failure_reason;
+      for (const std::string& problem : ctx.log[id].result.problems) problems += "; " + problem;
+      INFO(problems);
+      REQUIRE(ctx.log[id].result.realized);
+      REQUIRE(ctx.log[id].result.policy_succeeded);
+    }
+    const ActionModel written = ctx.schemas[pick].schema.given();
+    std::vector<ConditionalEffect> conditional = conditionalEffects(ctx, pick, written);
+    REQUIRE(conditional.size() == 1);
+    CHECK(literalText(ctx.domain, decl, conditional[0].add) == "Clear(s)");
+    CHECK(literalText(ctx.domain, decl, conditional[0].pattern) == "On(_, s)");
+    CHECK(conditional[0].evidence.find("in 2/2 trials where no object it does not bind was On(_, s)") !=
+          std::string::npos);
+
+    VerificationOutcome outcome;
+    outcome.policy = policy;
+    outcome.hyperparameters = defaults;
+    RefinementProposal r = refine(ctx, pick, written, outcome);
+    INFO(r.why);
+    REQUIRE(r.model);
+    CHECK(modelText(ctx.domain, decl, *r.model).find("add: Holding(r, x);") != std::string::npos);
+    bool removed = false, guessed = false;
+    for (const Refinement& c : r.changes) {
+      removed = removed || (c.kind == "removed add effect" && c.change == "Clear(s)");
+      guessed = guessed || c.kind == "added precondition";
+    }
+    CHECK(removed);
+    CHECK_FALSE(guessed);  // with the effect gone, every trial is consistent
+  }
+  SUBCASE("where x always stood alone, the effect stays") {
+    ctx.run(plans);
+    CHECK(conditionalEffects(ctx, pick, ctx.schemas[pick].schema.given()).empty());
+  }
 }
 
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {

@@ -41,6 +41,11 @@ bool contains(const std::vector<Literal>& list, const Literal& lit) {
   return std::any_of(list.begin(), list.end(), [&](const Literal& l) { return sameLiteral(l, lit); });
 }
 
+void erase(std::vector<Literal>& list, const Literal& lit) {
+  list.erase(std::remove_if(list.begin(), list.end(), [&](const Literal& l) { return sameLiteral(l, lit); }),
+             list.end());
+}
+
 std::size_t wildcardCount(const Literal& lit) {
   return static_cast<std::size_t>(
       std::count_if(lit.args.begin(), lit.args.end(),

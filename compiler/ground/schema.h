@@ -27,6 +27,7 @@ struct ActionModel {
 bool sameLiteral(const model::Literal& a, const model::Literal& b);  // ignores spans
 bool literalLess(const model::Literal& a, const model::Literal& b);
 bool contains(const std::vector<model::Literal>& list, const model::Literal& lit);
+void erase(std::vector<model::Literal>& list, const model::Literal& lit);  // every copy of it
 // How many of the literal's arguments are `_` (a pattern over an object the action does not bind).
 std::size_t wildcardCount(const model::Literal& lit);
 inline bool hasWildcard(const model::Literal& lit) { return wildcardCount(lit) > 0; }

@@ -106,6 +106,12 @@ VerificationOutcome verify(GroundingContext& ctx, std::uint32_t schema, const Ac
                       std::to_string(applicable) + " trials: " + missing.front().evidence;
             return out;
           }
+          std::vector<ConditionalEffect> conditional = conditionalEffects(ctx, schema, model);
+          if (!conditional.empty()) {
+            out.why = "inconsistent in " + std::to_string(applicable - consistent) + " of " +
+                      std::to_string(applicable) + " trials: " + conditional.front().evidence;
+            return out;
+          }
         }
         std::vector<StaleBelief> stale = staleBeliefs(ctx, schema, model, judged);
         if (!stale.empty()) {
