@@ -50,6 +50,29 @@ Grounded ground(const std::string& text, TabletopRules rules = {}, std::uint64_t
   return g;
 }
 
+// A grounding context over the symbolic tabletop for running chosen trials by hand, with the
+// objects and ground atoms of the domain's first task set by name.
+struct HandRun {
+  explicit HandRun(const model::Domain& domain) : world(domain), runner(world), ctx(domain, runner, options, nullptr) {}
+  model::ObjectIndex object(const std::string& name) const {
+    const model::TaskSet& set = ctx.domain.task_sets.front();
+    for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
+      if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
+    FAIL("no object " << name);
+    return model::ObjectIndex{0};
+  }
+  model::GroundLiteral atom(const std::string& predicate, std::vector<model::ObjectIndex> args) const {
+    model::GroundLiteral l;
+    l.predicate = *ctx.domain.findPredicate(predicate);
+    l.args = std::move(args);
+    return l;
+  }
+  TabletopWorld world;
+  FakeTrialRunner runner;
+  GroundOptions options;
+  GroundingContext ctx;
+};
+
 const char* kContainers = R"(
 domain storage;
 import "std/manipulation.btg";
@@ -209,25 +232,12 @@ tasks Storage {
   task hard: goal On(box, board);
 }
 )");
-  TabletopWorld world(*domain);  // a bin is heavy: one arm cannot carry it
-  FakeTrialRunner runner(world);
-  GroundOptions options;
-  GroundingContext ctx(*domain, runner, options, nullptr);
+  HandRun run(*domain);  // a bin is heavy: one arm cannot carry it
+  GroundingContext& ctx = run.ctx;
   const std::uint32_t lift = 0;
   const model::ActionSchema& decl = ctx.schemas[lift].schema.decl;
-  const model::TaskSet& set = ctx.taskSet(0);
-  auto object = [&](const std::string& name) {
-    for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
-      if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
-    FAIL("no object " << name);
-    return model::ObjectIndex{0};
-  };
-  auto atom = [&](const std::string& predicate, std::vector<model::ObjectIndex> args) {
-    model::GroundLiteral l;
-    l.predicate = *ctx.domain.findPredicate(predicate);
-    l.args = std::move(args);
-    return l;
-  };
+  auto object = [&](const std::string& name) { return run.object(name); };
+  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) { return run.atom(p, std::move(args)); };
   const model::ObjectIndex left = object("left"), right = object("right"), box = object("box"),
                            board = object("board");
   const model::PolicyId policy = decl.policies.front();
@@ -304,25 +314,12 @@ action Pick(r: arm, x: block, s: place) {
   policy: top_grasp;
 }
 )");
-  TabletopWorld world(*domain);
-  FakeTrialRunner runner(world);
-  GroundOptions options;
-  GroundingContext ctx(*domain, runner, options, nullptr);
+  HandRun run(*domain);
+  GroundingContext& ctx = run.ctx;
   const std::uint32_t pick = 0;
   const model::ActionSchema& decl = ctx.schemas[pick].schema.decl;
-  const model::TaskSet& set = ctx.taskSet(0);
-  auto object = [&](const std::string& name) {
-    for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
-      if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
-    FAIL("no object " << name);
-    return model::ObjectIndex{0};
-  };
-  auto atom = [&](const std::string& predicate, std::vector<model::ObjectIndex> args) {
-    model::GroundLiteral l;
-    l.predicate = *ctx.domain.findPredicate(predicate);
-    l.args = std::move(args);
-    return l;
-  };
+  auto object = [&](const std::string& name) { return run.object(name); };
+  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) { return run.atom(p, std::move(args)); };
   const model::ObjectIndex panda = object("panda"), a = object("a"), b = object("b"),
                            table = object("table"), shelf = object("shelf");
   const model::PolicyId policy = decl.policies.front();
