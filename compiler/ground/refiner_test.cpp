@@ -53,7 +53,8 @@ Grounded ground(const std::string& text, TabletopRules rules = {}, std::uint64_t
 // A grounding context over the symbolic tabletop for running chosen trials by hand, with the
 // objects and ground atoms of the domain's first task set by name.
 struct HandRun {
-  explicit HandRun(const model::Domain& domain) : world(domain), runner(world), ctx(domain, runner, options, nullptr) {}
+  explicit HandRun(const model::Domain& domain)
+      : world(domain), runner(world), ctx(domain, runner, options, nullptr) {}
   model::ObjectIndex object(const std::string& name) const {
     const model::TaskSet& set = ctx.domain.task_sets.front();
     for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
@@ -237,7 +238,9 @@ tasks Storage {
   const std::uint32_t lift = 0;
   const model::ActionSchema& decl = ctx.schemas[lift].schema.decl;
   auto object = [&](const std::string& name) { return run.object(name); };
-  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) { return run.atom(p, std::move(args)); };
+  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) {
+    return run.atom(p, std::move(args));
+  };
   const model::ObjectIndex left = object("left"), right = object("right"), box = object("box"),
                            board = object("board");
   const model::PolicyId policy = decl.policies.front();
@@ -319,7 +322,9 @@ action Pick(r: arm, x: block, s: place) {
   const std::uint32_t pick = 0;
   const model::ActionSchema& decl = ctx.schemas[pick].schema.decl;
   auto object = [&](const std::string& name) { return run.object(name); };
-  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) { return run.atom(p, std::move(args)); };
+  auto atom = [&](const std::string& p, std::vector<model::ObjectIndex> args) {
+    return run.atom(p, std::move(args));
+  };
   const model::ObjectIndex panda = object("panda"), a = object("a"), b = object("b"),
                            table = object("table"), shelf = object("shelf");
   const model::PolicyId policy = decl.policies.front();
