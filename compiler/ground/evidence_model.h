@@ -31,7 +31,8 @@ ActionModel withoutImpliedPreconditions(const GroundingContext& ctx, std::uint32
                                         ActionModel m);
 
 // When no literal separated success from failure: the model narrowed by the literal most
-// consistent trials and no inconsistent one started with; else `proposal` unchanged.
+// consistent trials and no inconsistent one started with, never one the schema was relaxed from
+// (SchemaState::relaxed_away); else `proposal` unchanged.
 RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t schema,
                                        const ActionModel& model,
                                        const VerificationOutcome& outcome,

@@ -3,6 +3,7 @@
 // relies on).
 #include "compiler/ground/refiner.h"
 #include "compiler/ground/contrast.h"
+#include "compiler/ground/evidence_model.h"
 #include "compiler/ground/report.h"
 
 #include <doctest/doctest.h>
@@ -53,8 +54,8 @@ Grounded ground(const std::string& text, TabletopRules rules = {}, std::uint64_t
 // A grounding context over the symbolic tabletop for running chosen trials by hand, with the
 // objects and ground atoms of the domain's first task set by name.
 struct HandRun {
-  explicit HandRun(const model::Domain& domain)
-      : world(domain), runner(world), ctx(domain, runner, options, nullptr) {}
+  explicit HandRun(const model::Domain& domain, TabletopRules rules = {})
+      : world(domain, std::move(rules)), runner(world), ctx(domain, runner, options, nullptr) {}
   model::ObjectIndex object(const std::string& name) const {
     const model::TaskSet& set = ctx.domain.task_sets.front();
     for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
@@ -379,6 +380,84 @@ action Pick(r: arm, x: block, s: place) {
     ctx.run(plans);
     CHECK(conditionalEffects(ctx, pick, ctx.schemas[pick].schema.given()).empty());
   }
+}
+
+// Placing beside another block fails now and then (here: a bad approach height), so no
+// literal holds in every consistent trial, and narrowing would ask for a clear table. Where the
+// schema was relaxed from Clear(s) (trials placed beside blocks, and a plan needed that), it
+// must not come back.
+TEST_CASE("narrowing to a situation never adds back a precondition the schema was relaxed from") {
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain tidy;
+import "std/manipulation.btg";
+scene room {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.2m, 4cm) at (0.5, 0, -0.02);
+  fixture shelf: place = box(40cm, 40cm, 4cm) at (0.5, 0.5, 0.2);
+  object a: block = box(4cm, 4cm, 4cm) at (0.45, -0.15, 0.02) mass 0.1kg;
+  object b: block = box(4cm, 4cm, 4cm) at (0.45, -0.05, 0.02) mass 0.1kg;
+}
+tasks Tidy in room {
+  init: HandEmpty(panda), On(a, table), On(b, table);
+  task put: goal On(a, shelf);
+}
+action Place(r: arm, x: block, s: place) {
+  pre: ?;
+  add: On(x, s), HandEmpty(r);
+  del: Holding(r, x);
+  policy: place_on;
+}
+)");
+  TabletopRules rules;
+  rules.good_ranges = {{"place_on", "approach", 0.05, 0.15}};
+  HandRun run(*domain, rules);
+  GroundingContext& ctx = run.ctx;
+  const std::uint32_t place = 0;
+  const model::ActionSchema& decl = ctx.schemas[place].schema.decl;
+  const model::ObjectIndex panda = run.object("panda"), a = run.object("a"), b = run.object("b"),
+                           table = run.object("table"), shelf = run.object("shelf");
+  const model::PolicyId policy = decl.policies.front();
+  const std::vector<double> good = ctx.sampler.incumbent(place, policy);
+  std::vector<double> bad = good;
+  bad[0] = 0.19;  // approach, outside the good range
+  auto placeOnTable = [&](model::ObjectIndex where_b, const std::vector<double>& hyperparameters) {
+    TrialPlan p;
+    p.schema = place;
+    p.binding = {panda, a, table};
+    p.policy = policy;
+    p.hyperparameters = hyperparameters;
+    p.start = {run.atom("Holding", {panda, a}), run.atom("On", {b, where_b})};
+    p.purpose = "test";
+    return p;
+  };
+  std::vector<TrialPlan> plans = {placeOnTable(shelf, good), placeOnTable(shelf, good),
+                                  placeOnTable(shelf, good), placeOnTable(table, good),
+                                  placeOnTable(table, bad),  placeOnTable(table, bad)};
+  VerificationOutcome outcome;
+  outcome.policy = policy;
+  outcome.hyperparameters = good;
+  outcome.trials = ctx.run(plans);
+  ActionModel model;
+  model.pre = {decl.del.literals.front()};  // Holding(r, x)
+  model.add = decl.add.literals;
+  model.del = decl.del.literals;
+  canonicalize(model);
+  auto narrowedBy = [&](const std::string& literal) {
+    RefinementProposal r = narrowedToSituation(ctx, place, model, outcome, {});
+    for (const Refinement& c : r.changes)
+      if (c.kind == "added precondition" && c.change == literal) return true;
+    return false;
+  };
+  CHECK(narrowedBy("Clear(s)"));
+  model::Literal clear;  // Clear(s): the s of On(x, s)
+  for (const model::Literal& l : model.add)
+    if (literalText(ctx.domain, decl, l) == "On(x, s)") clear = l;
+  REQUIRE(clear.args.size() == 2);
+  clear.predicate = *ctx.domain.findPredicate("Clear");
+  clear.args = {clear.args[1]};
+  REQUIRE(literalText(ctx.domain, decl, clear) == "Clear(s)");
+  ctx.schemas[place].relaxed_away.push_back(clear);
+  CHECK_FALSE(narrowedBy("Clear(s)"));
 }
 
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
