@@ -399,6 +399,7 @@ class ContextualProposer : public ModelProposer {
       relaxed_away.push_back(pre);
       std::uint32_t added = ctx.addSchema(std::move(narrowed));  // `s` dangles from here on
       ctx.schemas[added].relaxed_away = std::move(relaxed_away);
+      ctx.sampler.inherit(schema, added);
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
            name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
@@ -414,6 +415,10 @@ class ContextualProposer : public ModelProposer {
   // A precondition no plan can reach, and the policy did something else from starts without it
   // (pour_into from a full source, where the model learned pouring from a half-full one): the
   // model those trials support is another candidate. Only for holes; the written clauses stay.
+  // When the schema's model is verified, both are true of the policy in different situations
+  // (pouring into an empty cup half-fills it, into a half-full one fills it): the new model goes
+  // to a variant, a copy of the schema named after what its precondition adds, and the verified
+  // one stays.
   std::size_t reinduceWithout(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
                               const std::vector<std::size_t>& ids) {
     SchemaState& s = ctx.schemas[schema];
@@ -434,9 +439,41 @@ class ContextualProposer : public ModelProposer {
     ActionModel m = withoutImpliedPreconditions(ctx, schema, *ind.model);
     canonicalize(m);
     const std::string text = literalText(ctx.domain, s.schema.decl, pre);
+    const std::string why =
+        "induced from " + std::to_string(ind.focus.size()) + " trials started without " + text;
     ctx.trace("reinduce " + s.schema.name(ctx.domain) + " without " + text + ": " + ctx.text(schema, m));
-    return ctx.propose(schema, m, "induced from " + std::to_string(ind.focus.size()) +
-                                      " trials started without " + text) ? 1 : 0;
+    if (!s.verified) return ctx.propose(schema, m, why) ? 1 : 0;
+    if (s.schema.specialized) return 0;  // a variant of a variant: the situations multiply
+    return proposeVariant(ctx, schema, m, why);
+  }
+
+  // A copy of the schema for a model of another situation, named after the first precondition
+  // literal that the schema's verified model does not have (PourInto_IsHalfFull).
+  std::size_t proposeVariant(GroundingContext& ctx, std::uint32_t schema, const ActionModel& m,
+                             const std::string& why) {
+    const SchemaState& s = ctx.schemas[schema];
+    const std::string name = s.schema.name(ctx.domain);
+    std::optional<Literal> distinct;
+    for (const Literal& l : m.pre)
+      if (!contains(s.verified->model.pre, l) && (!distinct || (distinct->negated && !l.negated)))
+        distinct = l;
+    if (!distinct) return 0;
+    const std::string variant_name =
+        name + "_" + (distinct->negated ? "not" : "") + ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
+    for (const SchemaState& other : ctx.schemas)
+      if (other.schema.name(ctx.domain) == variant_name) return 0;
+    Schema variant = s.schema;
+    variant.decl.name = ctx.domain.symbols.intern(variant_name);
+    variant.source = model::kNone;
+    variant.specialized = true;
+    const std::string verified_text = ctx.text(schema, s.verified->model);
+    const std::string text = literalText(ctx.domain, s.schema.decl, *distinct);
+    std::uint32_t added = ctx.addSchema(std::move(variant));  // `s` dangles from here on
+    ctx.sampler.inherit(schema, added);
+    ctx.refinements.push_back({name, "added variant", variant_name + " (pre " + text + ")",
+                               why + "; " + name + " keeps its verified model (" + verified_text + ")",
+                               ctx.cycle});
+    return ctx.propose(added, m, why) ? 1 : 0;
   }
 
   // A parameter and a narrower type under which the trials were consistent often enough to

@@ -131,6 +131,13 @@ std::vector<double> PolicySampler::incumbent(std::uint32_t schema, model::Policy
   return h[best].first;
 }
 
+void PolicySampler::inherit(std::uint32_t from, std::uint32_t to) {
+  std::vector<std::pair<model::PolicyId, Search>> copies;
+  for (const auto& [key, search] : searches_)
+    if (key.first == from) copies.emplace_back(key.second, search);
+  for (auto& [policy, search] : copies) searches_[{to, policy}] = std::move(search);
+}
+
 std::size_t PolicySampler::evaluations(std::uint32_t schema, model::PolicyId policy) const {
   auto it = searches_.find({schema, policy});
   return it == searches_.end() ? 0 : it->second.history.size();

@@ -36,6 +36,9 @@ class PolicySampler {
   // The best hyperparameters tried so far (the defaults before any feedback).
   std::vector<double> incumbent(std::uint32_t schema, model::PolicyId policy) const;
   std::size_t evaluations(std::uint32_t schema, model::PolicyId policy) const;
+  // A copy of a schema (a variant, a narrower type) runs the same policies: it starts its search
+  // where the original's is, not from the defaults.
+  void inherit(std::uint32_t from, std::uint32_t to);
 
   // "approach=0.1m, yaw=0rad".
   std::string describe(model::PolicyId policy, const std::vector<double>& theta) const;

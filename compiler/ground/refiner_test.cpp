@@ -460,6 +460,58 @@ action Place(r: arm, x: block, s: place) {
   CHECK_FALSE(narrowedBy("Clear(s)"));
 }
 
+// One pour half-fills an empty cup, a second one fills it: two situations of one policy with
+// different effects. The verified model of the first stays; the second becomes a variant.
+TEST_CASE("a second effect of a verified policy in another situation becomes a variant") {
+  Grounded g = ground(R"(
+domain pour_twice;
+import "std/household.btg";
+scene counter {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.2m, 4cm) at (0.5, 0, -0.02);
+  object milk1: vessel = cylinder(3.5cm, 12cm) at (0.45, -0.2, 0.06) mass 0.3kg;
+  object milk2: vessel = cylinder(3.5cm, 12cm) at (0.45, 0.2, 0.06) mass 0.3kg;
+  object cup: vessel = cylinder(3.5cm, 12cm) at (0.45, 0, 0.06) mass 0.1kg;
+}
+tasks Fill in counter {
+  init: HandEmpty(panda), On(milk1, table), On(milk2, table), On(cup, table),
+        IsFull(milk1), IsFull(milk2), IsEmpty(cup), InReach(panda, table);
+  task half: goal IsHalfFull(cup);
+  task full: goal IsFull(cup);
+}
+action Pick(r: arm, x: movable, s: surface) {
+  pre: HandEmpty(r), On(x, s), InReach(r, s);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Place(r: arm, x: movable, s: surface) {
+  pre: Holding(r, x), InReach(r, s);
+  add: On(x, s), HandEmpty(r);
+  del: Holding(r, x);
+  policy: place_on;
+}
+action PourInto(r: arm, src: vessel, dst: vessel) {
+  pre: ?;
+  add: ?;
+  del: ?;
+  policy: pour_into;
+}
+)");
+  INFO(g.refinements());
+  CHECK(g.result.complete);
+  bool variant = false;
+  for (const Refinement& r : g.result.refinements) variant = variant || r.kind == "added variant";
+  CHECK(variant);
+  // Both situations are in the grounded system, each verified.
+  std::size_t pours = 0;
+  for (const GroundedAction& a : g.result.actions)
+    if (a.schema.name(*g.result.domain).rfind("PourInto", 0) == 0 &&
+        a.status == ActionStatus::Verified)
+      ++pours;
+  CHECK(pours >= 2);
+}
+
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
   std::string blocks = testing::blocksWith("");
   std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks

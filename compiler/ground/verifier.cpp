@@ -106,12 +106,13 @@ VerificationOutcome verify(GroundingContext& ctx, std::uint32_t schema, const Ac
                       std::to_string(applicable) + " trials: " + missing.front().evidence;
             return out;
           }
-          std::vector<ConditionalEffect> conditional = conditionalEffects(ctx, schema, model);
-          if (!conditional.empty()) {
-            out.why = "inconsistent in " + std::to_string(applicable - consistent) + " of " +
-                      std::to_string(applicable) + " trials: " + conditional.front().evidence;
-            return out;
-          }
+        }
+        // However well the incumbent did: all of the schema's trials judge an effect's condition
+        // (its picks may all have been of objects standing alone).
+        std::vector<ConditionalEffect> conditional = conditionalEffects(ctx, schema, model);
+        if (!conditional.empty()) {
+          out.why = conditional.front().evidence;
+          return out;
         }
         std::vector<StaleBelief> stale = staleBeliefs(ctx, schema, model, judged);
         if (!stale.empty()) {
