@@ -375,6 +375,9 @@ action Pick(r: arm, x: block, s: place) {
     }
     CHECK(removed);
     CHECK_FALSE(guessed);  // with the effect gone, every trial is consistent
+
+    // Nor does verification accept the model.
+    CHECK_FALSE(verify(ctx, pick, written).verified);
   }
   SUBCASE("where x always stood alone, the effect stays") {
     ctx.run(plans);
