@@ -185,13 +185,13 @@ std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, s
       }
       for (const JudgedTrial* j : met) separates = separates && !otherMatches(pattern, *j);
       if (!separates) continue;
-      const std::string effect = literalText(ctx.domain, decl, add);
-      const JudgedTrial& first = *unmet.front();
+      const model::TaskSet& set = ctx.taskSet(unmet.front()->record->task_set);
       out.push_back({add, pattern,
-                     ctx.domain.nameOf(decl.name) + " made " + effect + " true in " +
-                         fraction(met.size(), met.size()) + " trials where no object it does not bind was " +
-                         text + " at the start, and in 0/" + std::to_string(unmet.size()) +
-                         " where one was (" + atomText(ctx.domain, ctx.taskSet(first.record->task_set), *example) +
+                     ctx.domain.nameOf(decl.name) + " ended with " + literalText(ctx.domain, decl, add) +
+                         " in " + fraction(met.size(), met.size()) + " trials where no object it does" +
+                         " not bind was " + text + " at the start, and in 0/" +
+                         std::to_string(unmet.size()) + " where one was (" +
+                         atomText(ctx.domain, set, *example) +
                          "): the effect depends on an object the action does not name"});
       break;
     }

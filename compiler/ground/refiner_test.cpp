@@ -358,7 +358,8 @@ action Pick(r: arm, x: block, s: place) {
     REQUIRE(conditional.size() == 1);
     CHECK(literalText(ctx.domain, decl, conditional[0].add) == "Clear(s)");
     CHECK(literalText(ctx.domain, decl, conditional[0].pattern) == "On(_, s)");
-    CHECK(conditional[0].evidence.find("in 2/2 trials where no object it does not bind was On(_, s)") !=
+    CHECK(conditional[0].evidence.find(
+              "ended with Clear(s) in 2/2 trials where no object it does not bind was On(_, s)") !=
           std::string::npos);
 
     VerificationOutcome outcome;
