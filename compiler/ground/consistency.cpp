@@ -1,6 +1,7 @@
 #include "compiler/ground/consistency.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace btgc::ground {
 
@@ -56,7 +57,21 @@ TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schem
       v.unmet.push_back(toLiteral(a));
   for (const Atom& a : del)
     if (seen(a) && !in(add, a) && r.end.holds(a)) v.unmet.push_back(toLiteral(a, true));
-  v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty();
+  if (!r.first_false.empty()) {
+    auto firstTime = [](const std::vector<std::pair<Atom, double>>& times, const Atom& a) {
+      for (const auto& [atom, t] : times)
+        if (atom == a) return t;
+      return std::numeric_limits<double>::infinity();
+    };
+    // The tree stops watching the preconditions when the first effect it waits for holds.
+    double effect_at = std::numeric_limits<double>::infinity();
+    for (const Atom& a : add)
+      if (seen(a) && !r.start.holds(a)) effect_at = std::min(effect_at, firstTime(r.first_true, a));
+    for (const Atom& a : pre)
+      if (seen(a) && !in(del, a) && firstTime(r.first_false, a) < effect_at)
+        v.interrupted.push_back(a);
+  }
+  v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty() && v.interrupted.empty();
 
   for (const Atom& a : r.start.atoms())
     if (seen(a) && !r.end.holds(a) && !in(del, a)) v.undeclared_deletes.push_back(a);

@@ -19,6 +19,10 @@ struct TrialVerdict {
   std::vector<model::GroundLiteral> unmet;  // expected at the end and not so (negated: del)
   std::vector<Atom> undeclared_deletes;     // true at the start, false at the end, not in del
   std::vector<Atom> undeclared_adds;        // false at the start, true at the end, not in add
+  // Preconditions (not deleted) the policy made false while it ran, before any of the effects
+  // still to come held: a reactive tree halts the action there (Put by pick_and_place, whose
+  // grasp empties no hand: HandEmpty(r) goes false mid-way). Such a trial is not consistent.
+  std::vector<Atom> interrupted;
 };
 
 // Atoms `relevant` rejects are not checked and not listed (the model does not speak of them).

@@ -109,6 +109,26 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
       change("removed add effect", literalText(ctx.domain, decl, c.add), c.evidence);
     }
 
+  // ---- a precondition the policy itself breaks while it runs: no model of this policy with it
+  // runs in a reactive tree, and without it the policy meets starts it fails from
+  if (good.empty()) {
+    std::size_t interrupted = 0;
+    std::string example;
+    for (const JudgedTrial* j : bad)
+      if (!j->verdict.interrupted.empty()) {
+        ++interrupted;
+        if (example.empty())
+          example = atomText(ctx.domain, ctx.taskSet(j->record->task_set), j->verdict.interrupted.front());
+      }
+    if (interrupted * 2 > bad.size()) {
+      out.infeasible = true;
+      out.why = "the policy made a precondition false while it ran, before its effects held, in " +
+                fraction(interrupted, bad.size()) + " trials (" + example +
+                "): a reactive tree re-checks preconditions every tick and halts it there";
+      return out;
+    }
+  }
+
   // ---- wrong effects: nothing was ever consistent, but the policy did run through (and no
   // missing precondition explains the failures)
   if (good.empty() && missing.empty()) {

@@ -205,6 +205,14 @@ std::string trialLogJsonl(const GroundResult& r) {
               {"simulated_seconds", t.result.simulated_seconds},
               {"wall_seconds", t.result.wall_seconds}};
     if (!t.result.realized) line["problems"] = t.result.problems;
+    // While the policy ran: s after it started at which an atom first read false / true.
+    auto times = [&](const std::vector<std::pair<Atom, double>>& v) {
+      json o = json::object();
+      for (const auto& [atom, time] : v) o[atomText(d, set, atom)] = time;
+      return o;
+    };
+    if (!t.result.first_false.empty()) line["first_false"] = times(t.result.first_false);
+    if (!t.result.first_true.empty()) line["first_true"] = times(t.result.first_true);
     out += line.dump() + "\n";
   }
   return out;

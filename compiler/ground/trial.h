@@ -48,6 +48,11 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> errors;
   double simulated_seconds = 0;
   double wall_seconds = 0;
+  // While the policy ran, sensed at a behavior tree's tick period (s after the policy started):
+  // when each atom of the start first read false, and each atom not in the start first read
+  // true. A reactive tree re-checks an action's preconditions every tick and halts it when one
+  // fails before its effects hold (consistency.h). Empty when the runner does not watch.
+  std::vector<std::pair<Atom, double>> first_false, first_true;
 };
 
 // Runs trials. run() is called from several threads at once, each call with its own request: an

@@ -91,9 +91,16 @@ StepStatus PolicyRunner::advance(sim::World& world, double duration) {
 }
 
 const PolicyReport& PolicyRunner::runToCompletion(sim::World& world, double timeout) {
+  return runToCompletion(world, timeout, 0, {});
+}
+
+const PolicyReport& PolicyRunner::runToCompletion(sim::World& world, double timeout,
+                                                  double observe_period,
+                                                  const std::function<void()>& observe) {
   if (!started_) start(world);
   const double period = context_.options().control_period;
   const double deadline = world.time() + timeout;
+  double next_observation = world.time() + observe_period;
   while (report_.status == StepStatus::Running) {
     if (world.time() >= deadline) {
       halt(world);
@@ -104,6 +111,11 @@ const PolicyReport& PolicyRunner::runToCompletion(sim::World& world, double time
     }
     world.advance(period);
     tick(world, period);
+    if (observe && report_.status == StepStatus::Running &&
+        world.time() + 1e-9 >= next_observation) {
+      observe();
+      next_observation += observe_period;
+    }
   }
   return report_;
 }

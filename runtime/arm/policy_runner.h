@@ -9,6 +9,8 @@
 // runner advance the world itself with advance() / runToCompletion().
 #pragma once
 
+#include <functional>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,6 +64,10 @@ class PolicyRunner {
   // Starts if needed and drives the world until the policy ends or `timeout` seconds of world
   // time pass (then it is halted and fails with a timeout reason).
   const PolicyReport& runToCompletion(sim::World& world, double timeout = 60);
+  // The same, calling `observe` every `observe_period` seconds of world time while the policy
+  // runs (a trial senses there what a behavior tree ticking at that rate would see).
+  const PolicyReport& runToCompletion(sim::World& world, double timeout, double observe_period,
+                                      const std::function<void()>& observe);
 
   StepStatus status() const { return report_.status; }
   bool started() const { return started_; }

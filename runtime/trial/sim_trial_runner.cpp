@@ -372,7 +372,19 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
   const model::PolicyTemplate& policy = domain.policies.at(request.policy);
   arm::PolicyRunner runner(domain, scene, policy, binding);
   double t0 = world->time();
-  const arm::PolicyReport& report = runner.runToCompletion(*world, options.policy_timeout);
+  std::map<Atom, double> first_false, first_true;
+  auto watch = [&] {
+    const State now = senseAll(domain, set, *world, sensor, sensed);
+    const double t = world->time() - t0;
+    for (const Atom& a : result.start.atoms())
+      if (!now.holds(a)) first_false.emplace(a, t);
+    for (const Atom& a : now.atoms())
+      if (!result.start.holds(a)) first_true.emplace(a, t);
+  };
+  const arm::PolicyReport& report =
+      runner.runToCompletion(*world, options.policy_timeout, options.watch_period, watch);
+  result.first_false.assign(first_false.begin(), first_false.end());
+  result.first_true.assign(first_true.begin(), first_true.end());
   result.policy_succeeded = report.status == arm::StepStatus::Success;
   result.failure_reason = report.reason;
   double error = 0;

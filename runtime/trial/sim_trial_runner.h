@@ -22,6 +22,9 @@ struct SimTrialOptions {
   double settle_after = 0.5;    // s after the policy, before the end state is sensed
   double policy_timeout = 40;   // s of world time one policy run may take
   int set_up_attempts = 3;      // random arrangements tried before the bare request
+  // s between the senses taken while a policy runs: `btgc run`'s default tick (runtime/bt
+  // RunOptions::tick_period), so a trial sees the intermediate states a tree would.
+  double watch_period = 0.05;
 };
 
 class SimTrialRunner : public ground::TrialRunner {

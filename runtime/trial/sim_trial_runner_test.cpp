@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "compiler/ground/consistency.h"
 #include "compiler/ground/ground.h"
 #include "compiler/ground/report.h"
 #include "compiler/ground/testing/ground_test_util.h"
@@ -75,6 +76,68 @@ TEST_CASE("a grasp from the Blocks initial state ends with the block in the hand
   CHECK(t.end.holds(sim.atom("Holding", {"panda", "b"})));
   CHECK_FALSE(t.end.holds(sim.atom("On", {"b", "table"})));
   CHECK_FALSE(t.end.holds(sim.atom("HandEmpty", {"panda"})));
+}
+
+// A tree re-checks the preconditions of the running action every tick. The trial watches at
+// the same rate: pick_and_place empties no hand, but its grasp makes HandEmpty(panda) false
+// long before the block rests on its place, so a Put requiring an empty hand is halted by its
+// own policy, and the judge says so even though start and end fit the model.
+TEST_CASE("a trial sees the precondition its own policy breaks while running") {
+  Sim sim(ground::testing::coverWith(R"(
+policy pick_and_place(r: arm, x: movable, s: surface) {
+  open(r);
+  reach(r, x.grasp, 0deg);
+  close(r);
+  reach(r, above(place_point(x, s), 2cm), 0deg);
+  open(r);
+  retreat(r, 10cm);
+}
+action Put(r: arm, x: block, s: place) {
+  pre: HandEmpty(r), Clear(x), Clear(s);
+  add: On(x, s);
+  del: Clear(s);
+  policy: pick_and_place;
+}
+)"));
+  TrialRequest r;
+  r.policy = *sim.domain->findPolicy("pick_and_place");
+  r.objects = {sim.object("panda"), sim.object("a"), sim.object("place_a")};
+  for (const model::GroundLiteral& l : sim.domain->task_sets[0].init) r.start.push_back(l);
+  r.randomize_others = false;
+  r.closed = sim.closed();
+  r.seed = 5;
+  TrialResult t = sim.runner->run(r);
+  INFO(t.failure_reason);
+  REQUIRE(t.realized);
+  REQUIRE(t.policy_succeeded);
+  REQUIRE(t.end.holds(sim.atom("On", {"a", "place_a"})));
+  CHECK(t.end.holds(sim.atom("HandEmpty", {"panda"})));
+  auto at = [](const std::vector<std::pair<ground::Atom, double>>& times, const ground::Atom& a) {
+    for (const auto& [atom, time] : times)
+      if (atom == a) return time;
+    return -1.0;
+  };
+  const double emptied = at(t.first_false, sim.atom("HandEmpty", {"panda"}));
+  const double placed = at(t.first_true, sim.atom("On", {"a", "place_a"}));
+  REQUIRE(emptied > 0);
+  REQUIRE(placed > 0);
+  CHECK(emptied < placed);
+
+  ground::TrialRecord record;
+  record.binding = r.objects;
+  record.result = t;
+  const model::ActionSchema& put = sim.domain->actions.at(*sim.domain->findAction("Put"));
+  ground::ActionModel model{put.pre.literals, put.add.literals, put.del.literals};
+  const ground::TrialVerdict verdict =
+      ground::judge(*sim.domain, put, model, record, [](std::uint32_t, const ground::Atom&) { return true; });
+  std::string unmet;
+  for (const model::GroundLiteral& l : verdict.unmet)
+    unmet += sim.domain->toString(l, sim.domain->task_sets[0]) + " ";
+  INFO(unmet);
+  CHECK(verdict.unmet.empty());  // start and end fit
+  REQUIRE(verdict.interrupted.size() == 1);
+  CHECK(verdict.interrupted.front() == sim.atom("HandEmpty", {"panda"}));
+  CHECK_FALSE(verdict.consistent);
 }
 
 TEST_CASE("a random scenario keeps the requested literals and varies the rest") {
