@@ -417,8 +417,8 @@ class ContextualProposer : public ModelProposer {
   // model those trials support is another candidate. Only for holes; the written clauses stay.
   // When the schema's model is verified, both are true of the policy in different situations
   // (pouring into an empty cup half-fills it, into a half-full one fills it): the new model goes
-  // to a variant, a copy of the schema named after what its precondition adds, and the verified
-  // one stays.
+  // to a variant, a copy of the schema named after the precondition that sets its situation
+  // apart (proposeVariant), and the verified one stays.
   std::size_t reinduceWithout(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
                               const std::vector<std::size_t>& ids) {
     SchemaState& s = ctx.schemas[schema];
@@ -459,7 +459,8 @@ class ContextualProposer : public ModelProposer {
         distinct = l;
     if (!distinct) return 0;
     const std::string variant_name =
-        name + "_" + (distinct->negated ? "not" : "") + ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
+        name + "_" + (distinct->negated ? "not" : "") +
+        ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
     for (const SchemaState& other : ctx.schemas)
       if (other.schema.name(ctx.domain) == variant_name) return 0;
     Schema variant = s.schema;
