@@ -3,10 +3,12 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "compiler/ground/schema.h"
 #include "compiler/ground/testing/ground_test_util.h"
 #include "compiler/ground/testing/tabletop_world.h"
 
@@ -128,6 +130,29 @@ TEST_CASE("a domain without action models grounds from its policy templates") {
   for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
   for (const GroundedAction& a : r.actions) INFO(a.schema.name(*r.domain) << ": " << text(r, a) << " " << a.note);
   CHECK(r.complete);
+}
+
+// Without action models, a schema is named after its policy template in CamelCase; all
+// top-level names share one namespace, so a task set called Handover makes `handover`'s schema
+// HandoverAction (else the grounded .btg would declare Handover twice and fail to check).
+TEST_CASE("a derived schema's name avoids every top-level name") {
+  std::shared_ptr<const model::Domain> checked = checkText(R"(
+domain handover;
+import "std/manipulation.btg";
+policy handover(from: arm, to: arm, x: movable) { open(to); close(to); open(from); }
+tasks Handover {
+  objects left, right: arm;
+  objects box: block;
+  objects table: place;
+  init: HandEmpty(right), Holding(left, box);
+  task give: goal Holding(right, box);
+}
+)");
+  model::Domain domain = *checked;
+  std::vector<std::string> names;
+  for (const Schema& s : schemasOf(domain)) names.push_back(s.name(domain));
+  CHECK(std::find(names.begin(), names.end(), "HandoverAction") != names.end());
+  CHECK(std::find(names.begin(), names.end(), "Handover") == names.end());
 }
 
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {

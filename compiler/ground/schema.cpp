@@ -111,6 +111,26 @@ bool bindableSomewhere(const model::Domain& d, const model::PolicyTemplate& poli
 
 }  // namespace
 
+namespace {
+
+// Whether a top-level declaration already has the name (one namespace: types, predicates,
+// senses, policies, actions, scenes, task sets), or a schema derived before.
+bool nameTaken(const model::Domain& domain, const std::string& name,
+               const std::vector<Schema>& derived) {
+  if (domain.findPredicate(name) || domain.findPolicy(name) || domain.findType(name) ||
+      domain.findAction(name) || domain.findTaskSet(name))
+    return true;
+  for (const model::Scene& scene : domain.scenes)
+    if (domain.nameOf(scene.name) == name) return true;
+  for (const model::Sense& sense : domain.senses)
+    if (domain.nameOf(sense.name) == name) return true;
+  for (const Schema& s : derived)
+    if (domain.nameOf(s.decl.name) == name) return true;
+  return false;
+}
+
+}  // namespace
+
 std::vector<Schema> schemasOf(model::Domain& domain) {
   std::vector<Schema> out;
   for (model::ActionId a = 0; a < domain.actions.size(); ++a) {
@@ -128,8 +148,7 @@ std::vector<Schema> schemasOf(model::Domain& domain) {
     Schema s;
     s.derived = true;
     std::string name = camelCase(domain.nameOf(policy.name));
-    while (domain.findPredicate(name) || domain.findPolicy(name) || domain.findType(name))
-      name += "Action";
+    while (nameTaken(domain, name, out)) name += "Action";
     s.decl.name = domain.symbols.intern(name);
     s.decl.params = policy.params;
     s.decl.pre.hole = s.decl.add.hole = s.decl.del.hole = true;
