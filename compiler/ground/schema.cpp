@@ -42,7 +42,8 @@ bool contains(const std::vector<Literal>& list, const Literal& lit) {
 }
 
 void erase(std::vector<Literal>& list, const Literal& lit) {
-  list.erase(std::remove_if(list.begin(), list.end(), [&](const Literal& l) { return sameLiteral(l, lit); }),
+  list.erase(std::remove_if(list.begin(), list.end(),
+                            [&](const Literal& l) { return sameLiteral(l, lit); }),
              list.end());
 }
 
