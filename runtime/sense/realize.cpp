@@ -15,6 +15,11 @@ constexpr double kDrop = 0.001;         // m: objects are set this far above the
 constexpr double kClearance = 0.015;    // m: gap kept between objects set down side by side
 constexpr double kRobotKeepOut = 0.15;  // m: radius around a robot base where nothing is set
 constexpr int kSpotTries = 400;
+// How much wider than its support an object may be set up stacked on it (per footprint axis,
+// the narrower with the narrower). Wider stacks are not ones anybody builds, and the contact
+// model holds them up only with stiff, slow contacts: a 10 kg bin balanced on a 2.4 cm lego
+// simulated 30 times slower than real time.
+constexpr double kMaxOverhang = 3.0;
 
 double yawOf(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d r = pose.linear();
@@ -32,6 +37,14 @@ Eigen::Isometry3d upright(const Eigen::Vector3d& centre, double yaw) {
 double outlineRadius(const sim::World& world, BodyIndex x) {
   const Eigen::Vector3d h = halfExtents(world.shape(x));
   return std::hypot(h.x(), h.y());
+}
+
+// Whether s is wide enough to carry x stacked on it (kMaxOverhang).
+bool carries(const sim::World& world, BodyIndex s, BodyIndex x) {
+  const Eigen::Vector3d hx = halfExtents(world.shape(x)), hs = halfExtents(world.shape(s));
+  const double x_small = std::min(hx.x(), hx.y()), x_large = std::max(hx.x(), hx.y());
+  const double s_small = std::min(hs.x(), hs.y()), s_large = std::max(hs.x(), hs.y());
+  return x_small <= kMaxOverhang * s_small && x_large <= kMaxOverhang * s_large;
 }
 
 bool isRegion(const sim::World& world, BodyIndex b) {
@@ -58,11 +71,15 @@ bool RealizeContext::spotIsFree(BodyIndex x, BodyIndex s, const Eigen::Vector3d&
       return false;
     }
   }
+  const double x_bottom = centre.z() - halfExtents(world_.shape(x)).z();
+  const double x_top = centre.z() + halfExtents(world_.shape(x)).z();
   for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {
+    if (f == s || !overFootprint(world_, f, centre, rx + kClearance)) continue;
     // Keep regions free unless a region is where x is meant to go.
-    if (f != s && isRegion(world_, f) && overFootprint(world_, f, centre, rx + kClearance)) {
-      return false;
-    }
+    if (isRegion(world_, f)) return false;
+    // Nor set x into a fixture that stands on s (a board on the table): x would straddle its
+    // edge, which the contact model does not hold still (edges do not collide).
+    if (bottomOf(world_, f) < x_top && topOf(world_, f) > x_bottom) return false;
   }
   for (BodyIndex r : world_.bodies(model::BodyRole::Robot)) {
     if (horizontalDistance(world_.basePose(r).translation(), centre) < kRobotKeepOut + rx) {
@@ -103,6 +120,8 @@ bool RealizeContext::placeOn(BodyIndex x, BodyIndex s) {
   if (world_.role(s) == model::BodyRole::Object) {
     if (world_.holder(s))
       return fail(world_.name(x) + " cannot be put on " + world_.name(s) + ", which is held");
+    if (!carries(world_, s, x))
+      return fail(world_.name(s) + " is too small to carry " + world_.name(x));
     const Eigen::Isometry3d s_pose = world_.pose(s);
     Eigen::Vector3d centre = s_pose.translation();
     centre.z() = topOf(world_, s) + halfExtents(world_.shape(x)).z() + kDrop;

@@ -103,6 +103,43 @@ TEST_CASE("a block with nowhere else to go is stacked on a clear block") {
   CHECK(holds(blocks, sensor, *world, "On(a, b)"));  // b is the first clear block
 }
 
+TEST_CASE("an object is not set up stacked on one much smaller than itself") {
+  Example storage("storage.btg");
+  PredicateSensor sensor(*storage.domain, *storage.set);
+  std::unique_ptr<sim::World> world = storage.world();
+  const RealizeResult bin_on_lego =
+      realizeState(*world, sensor, literals(storage, {"On(center_big_box, left_lego)"}));
+  CHECK_FALSE(bin_on_lego.ok);
+  CHECK(problems(bin_on_lego).find("left_lego is too small to carry center_big_box") !=
+        std::string::npos);
+  world = storage.world();
+  const RealizeResult lego_on_lego =
+      realizeState(*world, sensor, literals(storage, {"On(right_lego, left_lego)"}));
+  CHECK_MESSAGE(lego_on_lego.ok, problems(lego_on_lego));
+  CHECK(holds(storage, sensor, *world, "On(right_lego, left_lego)"));
+}
+
+TEST_CASE("an object set up on a table keeps off a fixture lying on it") {
+  // box_board lies on center_table; a lego set down across the board's edge tilts on it, and
+  // its contacts need steps of microseconds (a trial ran 30 times slower than real time).
+  Example storage("storage.btg");
+  PredicateSensor sensor(*storage.domain, *storage.set);
+  int on_board = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    std::unique_ptr<sim::World> world = storage.world();
+    RealizeOptions options;
+    options.seed = seed;
+    const RealizeResult r =
+        realizeState(*world, sensor, literals(storage, {"On(left_lego, center_table)"}), options);
+    REQUIRE_MESSAGE(r.ok, problems(r));
+    const Eigen::Vector3d lego = world->pose(storage.body("left_lego")).translation();
+    const Eigen::Vector3d board = world->pose(storage.body("box_board")).translation();
+    const double reach_x = 0.10 + 0.012, reach_y = 0.20 + 0.012;  // half sizes: board + lego
+    on_board += std::abs(lego.x() - board.x()) < reach_x && std::abs(lego.y() - board.y()) < reach_y;
+  }
+  CHECK(on_board == 0);
+}
+
 TEST_CASE("set-ups are reproducible from the seed") {
   Example blocks("blocks.btg");
   PredicateSensor sensor(*blocks.domain, *blocks.set);
