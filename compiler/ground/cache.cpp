@@ -147,8 +147,9 @@ std::string cacheKey(const GroundingContext& ctx, std::uint32_t schema) {
   std::ostringstream text;
   text << "v1|" << (s.derived ? "derived " : "action ") << s.name(d) << "(";
   // A derived schema's parameters are its template's: the key must not change when it gains one.
-  for (const model::Parameter& p : s.decl.params) {
-    if (s.derived && s.extended && &p == &s.decl.params.back()) break;
+  const std::size_t own = s.decl.params.size() - (s.derived ? s.extensions : 0);
+  for (std::size_t i = 0; i < own; ++i) {
+    const model::Parameter& p = s.decl.params[i];
     text << d.nameOf(p.name) << ":" << typeName(d, p.type.object_type) << ",";
   }
   text << ")";

@@ -286,8 +286,46 @@ class ContextualProposer : public ModelProposer {
     return out;
   }
 
+  // The effect a task needs belongs to a narrower type of one of its parameters (typedEffect):
+  // the copy of the schema with that type is asked to add it, starting from the trials that fit
+  // it; the schema keeps what it does elsewhere. nullopt: not such an effect (or the schema is a
+  // copy already, or its model was written).
+  std::optional<std::size_t> requireAddOfType(GroundingContext& ctx, std::uint32_t schema,
+                                              const Literal& lifted, const GroundLiteral& needed,
+                                              const model::TaskSet& set) {
+    const SchemaState& s = ctx.schemas[schema];
+    if (!s.schema.decl.add.hole || s.schema.specialized) return std::nullopt;
+    std::optional<TypedEffect> e = typedEffect(ctx, schema, lifted);
+    if (!e) return std::nullopt;
+    const std::string name = s.schema.name(ctx.domain);
+    const std::string type = ctx.domain.nameOf(ctx.domain.types[e->type].name);
+    for (const SchemaState& other : ctx.schemas)
+      if (other.schema.name(ctx.domain) == name + "_" + type) return std::nullopt;
+    ctx.trace("typed effect " + e->evidence);
+    std::vector<std::size_t> fitting;
+    for (std::size_t id : s.trials) {
+      const TrialRecord& r = ctx.log[id];
+      const model::ObjectIndex o = r.binding.at(e->param);  // kNone: an extension found none
+      if (o != model::kNone && ctx.domain.isSubtype(ctx.taskSet(r.task_set).objects.at(o).type, e->type))
+        fitting.push_back(id);
+    }
+    const std::string param = ctx.domain.nameOf(s.schema.decl.params[e->param].name);
+    std::uint32_t added = addTypedCopy(ctx, schema, e->param, e->type);  // `s` dangles
+    ctx.schemas[added].trials = std::move(fitting);
+    // Its situation may need a parameter of its own: the original's was learned from trials of
+    // every type (PutInside's second arm, from the two-arm puts of a bin, while PutInside_bin
+    // needs the surface the bin stands on).
+    ctx.schemas[added].schema.extensions = 0;
+    ctx.refinements.push_back({name, "specialized",
+                               name + "_" + type + " (" + param + ": " + type + ") adds " +
+                                   literalText(ctx.domain, ctx.schemas[added].schema.decl, lifted),
+                               e->evidence, ctx.cycle});
+    return requireAdd(ctx, added, lifted, needed, set);
+  }
+
   std::size_t requireAdd(GroundingContext& ctx, std::uint32_t schema, const Literal& lifted,
                          const GroundLiteral& needed, const model::TaskSet& set) {
+    if (std::optional<std::size_t> n = requireAddOfType(ctx, schema, lifted, needed, set)) return *n;
     SchemaState& s = ctx.schemas[schema];
     std::vector<Literal> required = s.required_add;
     required.push_back(lifted);
@@ -388,18 +426,12 @@ class ContextualProposer : public ModelProposer {
              std::to_string(judged.size()) + " trials without it";
     if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
     if (std::optional<TypeSplit> split = splitType(ctx, schema, judged)) {
-      Schema narrowed = s.schema;
-      narrowed.decl.params[split->param].type.object_type = split->type;
-      std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
-      narrowed.decl.name = ctx.domain.symbols.intern(name + "_" + type);
-      narrowed.source = model::kNone;
-      narrowed.specialized = true;
-      std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
+      const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
+      const std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
       std::vector<Literal> relaxed_away = s.relaxed_away;
       relaxed_away.push_back(pre);
-      std::uint32_t added = ctx.addSchema(std::move(narrowed));  // `s` dangles from here on
+      std::uint32_t added = addTypedCopy(ctx, schema, split->param, split->type);  // `s` dangles
       ctx.schemas[added].relaxed_away = std::move(relaxed_away);
-      ctx.sampler.inherit(schema, added);
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
            name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
@@ -475,6 +507,22 @@ class ContextualProposer : public ModelProposer {
                                why + "; " + name + " keeps its verified model (" + verified_text + ")",
                                ctx.cycle});
     return ctx.propose(added, m, why) ? 1 : 0;
+  }
+
+  // A copy of the schema whose parameter takes only a narrower type (Place_place, PutInside_bin),
+  // with the hyperparameter search where the original's is. Returns its index; references into
+  // ctx.schemas stay valid, but the caller's view of the original must not be used for the copy.
+  std::uint32_t addTypedCopy(GroundingContext& ctx, std::uint32_t schema, std::uint32_t param,
+                             model::TypeId type) {
+    Schema narrowed = ctx.schemas[schema].schema;
+    narrowed.decl.params[param].type.object_type = type;
+    narrowed.decl.name = ctx.domain.symbols.intern(ctx.schemas[schema].schema.name(ctx.domain) + "_" +
+                                                   ctx.domain.nameOf(ctx.domain.types[type].name));
+    narrowed.source = model::kNone;
+    narrowed.specialized = true;
+    std::uint32_t added = ctx.addSchema(std::move(narrowed));
+    ctx.sampler.inherit(schema, added);
+    return added;
   }
 
   // A parameter and a narrower type under which the trials were consistent often enough to

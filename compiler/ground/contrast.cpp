@@ -199,6 +199,67 @@ std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, s
   return out;
 }
 
+std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_t schema,
+                                      const Literal& effect) {
+  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
+  struct Outcome {
+    const TrialRecord* record;
+    bool added;
+  };
+  std::vector<Outcome> outcomes;  // trials that ran through from a start where it was false
+  for (std::size_t id : ctx.schemas.at(schema).trials) {
+    const TrialRecord& r = ctx.log.at(id);
+    if (!r.result.realized || !r.result.policy_succeeded) continue;
+    std::optional<Atom> g = groundLiteral(effect, r.binding, ctx.domain, ctx.taskSet(r.task_set));
+    // Not only relevant atoms: In(x, table) is of no kind a task set mentions, and that the policy
+    // never makes it true is the evidence.
+    if (!g || r.result.start.holds(*g) == !effect.negated) continue;
+    outcomes.push_back({&r, r.result.end.holds(*g) == !effect.negated});
+  }
+  auto typeOf = [&](const Outcome& o, std::uint32_t p) {
+    return ctx.taskSet(o.record->task_set).objects.at(o.record->binding.at(p)).type;
+  };
+  std::optional<TypedEffect> best;
+  for (const Term& term : effect.args) {
+    if (term.kind != Term::Kind::Param || !decl.params[term.param].type.is_object) continue;
+    const std::uint32_t p = term.param;
+    // The narrowest type every trial that achieved the effect bound to p.
+    std::optional<model::TypeId> common;
+    for (const Outcome& o : outcomes) {
+      if (!o.added) continue;
+      model::TypeId t = typeOf(o, p);
+      if (common)
+        while (t != model::kNone && !ctx.domain.isSubtype(*common, t)) t = ctx.domain.types[t].parent;
+      common = t;
+    }
+    const model::TypeId declared = decl.params[p].type.object_type;
+    if (!common || *common == model::kNone || *common == declared) continue;
+    TypedEffect e;
+    e.param = p;
+    e.type = *common;
+    for (const Outcome& o : outcomes) {
+      if (ctx.domain.isSubtype(typeOf(o, p), *common)) {
+        ++e.of_type;
+        e.added += o.added;
+      } else {
+        ++e.others;
+      }
+    }
+    // The other types had a fair chance: an effect seen from a few starts of one type only
+    // (Clear(s) after picks from an appliance that held nothing else) is no type's effect.
+    if (e.added < 2 || e.others < 4) continue;
+    if (!best || e.added * best->of_type > best->added * e.of_type) best = e;
+  }
+  if (best) {
+    best->evidence = ctx.domain.nameOf(decl.name) + " made " + literalText(ctx.domain, decl, effect) +
+                     " true in " + fraction(best->added, best->of_type) + " trials where " +
+                     ctx.domain.nameOf(decl.params[best->param].name) + " was a " +
+                     ctx.domain.nameOf(ctx.domain.types[best->type].name) + " and in 0/" +
+                     std::to_string(best->others) + " where it was not";
+  }
+  return best;
+}
+
 std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
                                                        std::uint32_t schema,
                                                        const ActionModel& model,

@@ -3,6 +3,7 @@
 // systematic failure from noise, and by the refiner to repair the model).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,21 @@ struct ConditionalEffect {
 };
 std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, std::uint32_t schema,
                                                   const ActionModel& model);
+
+// An effect the policy has only where one of the effect's parameters is bound to a narrower type
+// than declared: put_inside(r, x, c) makes In(x, c) true where c is a bin and sets x down on c
+// anywhere else. The narrowest type every trial that achieved it bound, when at least two
+// trials achieved it and at least four bound another type (none of which did); of several
+// parameters, the one whose type achieved it most often. Over all the schema's trials that ran
+// through from a start where the effect did not hold.
+struct TypedEffect {
+  std::uint32_t param = 0;
+  model::TypeId type = model::kNone;
+  std::size_t added = 0, of_type = 0, others = 0;  // achieved / bound a `type` / bound another
+  std::string evidence;
+};
+std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_t schema,
+                                       const model::Literal& effect);
 
 // Literals over the parameters that held at the start of every consistent trial and were false at
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start

@@ -92,7 +92,7 @@ std::optional<ActionModel> inducedModel(GroundingContext& ctx, std::uint32_t sch
       opt.trace = [&ctx](const std::string& line) { ctx.trace(line); };
     }
     Induction ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
-    if (ind.model && s.schema.derived && !s.schema.extended && ind.extension) {
+    if (ind.model && s.schema.extendable() && ind.extension) {
       ctx.extend(schema, ind.extension->pattern, ind.extension->added);
       ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
     }
@@ -178,7 +178,7 @@ RefinementProposal extendedInstead(GroundingContext& ctx, std::uint32_t schema,
                                    const ActionModel& model, const VerificationOutcome& outcome,
                                    RefinementProposal proposal) {
   const Schema& derived = ctx.schemas[schema].schema;
-  if (!derived.derived || derived.extended || !derived.decl.del.hole) return proposal;
+  if (!derived.extendable() || !derived.decl.del.hole) return proposal;
   const std::string name = derived.name(ctx.domain);
   std::optional<Pattern> unbound;
   std::vector<Literal> conditions;  // what the new parameter must satisfy in pre
@@ -193,8 +193,10 @@ RefinementProposal extendedInstead(GroundingContext& ctx, std::uint32_t schema,
     for (const Refinement& c : proposal.changes)
       if (c.change == pattern) evidence = c.evidence;
   } else {
+    // All the schema's trials, not only this verification's: a copy (PutInside_bin) starts
+    // with the original's trials that fit it, and the consistent ones among them count.
     std::optional<ParameterExtension> ext =
-        separatingExtension(ctx, schema, judgeTrials(ctx, schema, model, outcome.trials));
+        separatingExtension(ctx, schema, judgeTrials(ctx, schema, model, ctx.schemas[schema].trials));
     if (!ext) return proposal;
     unbound = ext->pattern;
     Literal own = ext->pattern;

@@ -142,7 +142,7 @@ void restoreFromCache(GroundingContext& ctx, VerifiedCache* cache) {
     ++cache->hits;
     if (s.schema.derived && hit->params.size() == s.schema.decl.params.size() + 1) {
       s.schema.decl.params = hit->params;
-      s.schema.extended = true;
+      s.schema.extensions = 1;
       ctx.refresh(i);
     } else if (hit->params.size() != s.schema.decl.params.size()) {
       continue;

@@ -349,7 +349,7 @@ void GroundingContext::extend(std::uint32_t schema, const Pattern& pattern, bool
   param.name = domain.symbols.intern(name);
   param.span = {};
   s.schema.decl.params.push_back(param);
-  s.schema.extended = true;
+  ++s.schema.extensions;
   const auto index = static_cast<std::uint32_t>(s.schema.decl.params.size() - 1);
   // The new parameter is the object the pattern's change was about in each trial.
   for (std::size_t id : s.trials) {

@@ -218,7 +218,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   };
   // A schema derived from a policy template may still gain a parameter: a change on one object
   // it does not bind, in every focus trial (On(x, _) for a grasp), is what says which.
-  const bool extendable = schema.derived && !schema.extended;
+  const bool extendable = schema.extendable();
   auto extensions = [](const Learned& l) {
     return std::count_if(l.unbound_deletes.begin(), l.unbound_deletes.end(), singleWildcard) +
            std::count_if(l.unbound_adds.begin(), l.unbound_adds.end(), singleWildcard);

@@ -386,6 +386,73 @@ action Pick(r: arm, x: block, s: place) {
   }
 }
 
+// put_inside(r, x, c) takes any surface for c: into a bin it makes In(x, c) true, anywhere else
+// it sets x down on c. The effect belongs to c: bin (the proposer's PutInside_bin), and only
+// when the other types had a fair chance to show it too.
+TEST_CASE("an effect seen only where a parameter was of a narrower type names that type") {
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain storage;
+import "std/household.btg";
+scene room {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(1.0m, 1.2m, 4cm) at (0.5, 0, -0.02);
+  object lego: block = box(2.4cm, 2.4cm, 2.4cm) at (0.45, -0.15, 0.012) mass 0.05kg;
+  object brick: block = box(4cm, 4cm, 4cm) at (0.45, 0.15, 0.02) mass 0.1kg;
+  object tray: bin = bin(7.5cm, 30cm, 7cm, 1.2cm) at (0.5, 0.35, 0.035) mass 1kg;
+}
+tasks Store in room {
+  init: HandEmpty(panda), On(lego, table), On(brick, table), On(tray, table);
+  task store: goal In(lego, tray);
+}
+action PutInside(r: arm, x: movable, c: surface) { pre: ?; add: ?; del: ?; policy: put_inside; }
+)");
+  HandRun run(*domain);
+  GroundingContext& ctx = run.ctx;
+  const std::uint32_t put = 0;
+  const model::ActionSchema& decl = ctx.schemas[put].schema.decl;
+  const model::ObjectIndex panda = run.object("panda"), lego = run.object("lego"),
+                           brick = run.object("brick"), tray = run.object("tray"),
+                           table = run.object("table");
+  const model::PolicyId policy = decl.policies.front();
+  auto putInto = [&](model::ObjectIndex c) {
+    TrialPlan p;
+    p.schema = put;
+    p.binding = {panda, lego, c};
+    p.policy = policy;
+    p.hyperparameters = ctx.sampler.incumbent(put, policy);
+    p.start = {run.atom("Holding", {panda, lego}), run.atom("On", {brick, table}),
+               run.atom("On", {tray, table})};
+    p.purpose = "test";
+    return p;
+  };
+  model::Literal in;
+  in.predicate = *ctx.domain.findPredicate("In");
+  for (std::uint32_t param : {1u, 2u}) {
+    model::Term t;
+    t.kind = model::Term::Kind::Param;
+    t.param = param;
+    in.args.push_back(t);
+  }
+  std::vector<TrialPlan> plans = {putInto(tray), putInto(tray), putInto(table), putInto(brick)};
+  SUBCASE("four trials of other types never made it true") {
+    plans.push_back(putInto(table));
+    plans.push_back(putInto(brick));
+    ctx.run(plans);
+    std::optional<TypedEffect> e = typedEffect(ctx, put, in);
+    REQUIRE(e);
+    CHECK(e->param == 2);
+    CHECK(ctx.domain.nameOf(ctx.domain.types[e->type].name) == "bin");
+    CHECK(e->added == 2);
+    CHECK(e->others == 4);
+    CHECK(e->evidence == "PutInside made In(x, c) true in 2/2 trials where c was a bin and in 0/4 "
+                         "where it was not");
+  }
+  SUBCASE("two trials of other types are not enough to say so") {
+    ctx.run(plans);
+    CHECK_FALSE(typedEffect(ctx, put, in));
+  }
+}
+
 // Placing beside another block fails now and then (here: a bad approach height), so no
 // literal holds in every consistent trial, and narrowing would ask for a clear table. Where the
 // schema was relaxed from Clear(s) (trials placed beside blocks, and a plan needed that), it

@@ -38,8 +38,12 @@ struct Schema {
   model::ActionSchema decl;             // name, params, clauses as given (holes), policies, cost
   model::ActionId source = model::kNone;  // the input domain's action, kNone when derived
   bool derived = false;                 // made from a policy template
-  bool extended = false;                // gained a parameter for an effect on an unbound object
+  std::size_t extensions = 0;           // parameters gained for an object it does not bind
   bool specialized = false;             // a copy of another with a parameter's type narrowed
+
+  // A derived schema gains at most one parameter (see ContextualProposer::requireAddOfType for
+  // the copy that may gain one more).
+  bool extendable() const { return derived && extensions == 0; }
 
   const std::string& name(const model::Domain& d) const { return d.nameOf(decl.name); }
   bool hasHoles() const { return decl.pre.hole || decl.add.hole || decl.del.hole; }
