@@ -299,8 +299,6 @@ class ContextualProposer : public ModelProposer {
     if (!e) return std::nullopt;
     const std::string name = s.schema.name(ctx.domain);
     const std::string type = ctx.domain.nameOf(ctx.domain.types[e->type].name);
-    for (const SchemaState& other : ctx.schemas)
-      if (other.schema.name(ctx.domain) == name + "_" + type) return std::nullopt;
     ctx.trace("typed effect " + e->evidence);
     std::vector<std::size_t> fitting;
     for (std::size_t id : s.trials) {
@@ -310,7 +308,9 @@ class ContextualProposer : public ModelProposer {
         fitting.push_back(id);
     }
     const std::string param = ctx.domain.nameOf(s.schema.decl.params[e->param].name);
-    std::uint32_t added = addTypedCopy(ctx, schema, e->param, e->type);  // `s` dangles
+    std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, e->param, e->type);
+    if (!copy) return std::nullopt;
+    const std::uint32_t added = *copy;  // `s` dangles from here on
     ctx.schemas[added].trials = std::move(fitting);
     // Its situation may need a parameter of its own: the original's was learned from trials of
     // every type (PutInside's second arm, from the two-arm puts of a bin, while PutInside_bin
@@ -430,7 +430,9 @@ class ContextualProposer : public ModelProposer {
       const std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
       std::vector<Literal> relaxed_away = s.relaxed_away;
       relaxed_away.push_back(pre);
-      std::uint32_t added = addTypedCopy(ctx, schema, split->param, split->type);  // `s` dangles
+      std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
+      if (!copy) return 0;
+      const std::uint32_t added = *copy;  // `s` dangles from here on
       ctx.schemas[added].relaxed_away = std::move(relaxed_away);
       ctx.refinements.push_back(
           {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
@@ -512,12 +514,17 @@ class ContextualProposer : public ModelProposer {
   // A copy of the schema whose parameter takes only a narrower type (Place_place, PutInside_bin),
   // with the hyperparameter search where the original's is. Returns its index; references into
   // ctx.schemas stay valid, but the caller's view of the original must not be used for the copy.
-  std::uint32_t addTypedCopy(GroundingContext& ctx, std::uint32_t schema, std::uint32_t param,
-                             model::TypeId type) {
+  // nullopt when a schema of that name exists already (split once for one literal, a schema can
+  // be split for another by the same type: two PlaceOn_block would make the grounded .btg fail).
+  std::optional<std::uint32_t> addTypedCopy(GroundingContext& ctx, std::uint32_t schema,
+                                            std::uint32_t param, model::TypeId type) {
+    const std::string name = ctx.schemas[schema].schema.name(ctx.domain) + "_" +
+                             ctx.domain.nameOf(ctx.domain.types[type].name);
+    for (const SchemaState& other : ctx.schemas)
+      if (other.schema.name(ctx.domain) == name) return std::nullopt;
     Schema narrowed = ctx.schemas[schema].schema;
     narrowed.decl.params[param].type.object_type = type;
-    narrowed.decl.name = ctx.domain.symbols.intern(ctx.schemas[schema].schema.name(ctx.domain) + "_" +
-                                                   ctx.domain.nameOf(ctx.domain.types[type].name));
+    narrowed.decl.name = ctx.domain.symbols.intern(name);
     narrowed.source = model::kNone;
     narrowed.specialized = true;
     std::uint32_t added = ctx.addSchema(std::move(narrowed));
