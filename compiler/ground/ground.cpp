@@ -114,9 +114,13 @@ void senseInitialStates(GroundingContext& ctx) {
         extra.push_back(atomText(ctx.domain, set, a));
     list(missing, "init declares atoms the world senses false");
     list(extra, "the world senses atoms init does not declare (planning keeps the declared init)");
+    // A predicate the author mentions counts too where its models may use the atom (relevance):
+    // Storage's written PutIn speaks of InReach(r, s) for any surface, so a refined model may
+    // need InReach(left_franka, center_big_box), which init, stating reach of tables only, would
+    // otherwise make false for every plan.
     for (const Atom& a : result.start.atoms())
-      if (ctx.observable[a.predicate] && !in_goal[a.predicate] && !ctx.declared[a.predicate] &&
-          !kinds.count(kindOf(a)))
+      if (ctx.observable[a.predicate] && !in_goal[a.predicate] && !kinds.count(kindOf(a)) &&
+          (!ctx.declared[a.predicate] || ctx.relevant(t, a)))
         ctx.sensed_init[t].push_back(a);
     for (const Atom& a : ctx.sensed_init[t]) ctx.domain.task_sets[t].init.push_back(toLiteral(a));
     // Trials start from the initial state as sensed (a complete arrangement), not as declared.
