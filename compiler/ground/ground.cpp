@@ -387,7 +387,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
     if (!result.init_completions.back().empty())
       result.notes.push_back("task set " + ctx.domain.nameOf(ctx.taskSet(t).name) + ": init completed with " +
                              std::to_string(result.init_completions.back().size()) +
-                             " sensed atoms of predicates it does not mention (the models use them)");
+                             " sensed atoms of kinds it does not state (the models use them)");
     // The grounded domain's init: as declared, and the completions its models need.
     std::vector<model::GroundLiteral>& init = grounded->task_sets[t].init;
     init.resize(init.size() - ctx.sensed_init[t].size());

@@ -143,9 +143,10 @@ struct GroundResult {
   double seconds = 0;
   std::vector<std::string> notes; // init discrepancies, proposer messages
   std::vector<TrialRecord> trial_log;  // every trial, in the order they ran
-  // Per task set: atoms the grounded models need that the author's init does not mention (its
-  // predicate never appears in the task set), as the world senses them initially. Planning
-  // used them; the grounded .btg adds them to init.
+  // Per task set: atoms the grounded models need that the author's init does not state (of a
+  // predicate the task set never uses, or of a kind of objects its init never states for the
+  // predicate: InReach of a block where init gives reach of tables), as the world senses them
+  // initially. Planning used them; the grounded .btg adds them to init.
   std::vector<std::vector<model::GroundLiteral>> init_completions;
 
   double asr() const;  // tasks planned / tasks

@@ -155,6 +155,37 @@ tasks Handover {
   CHECK(std::find(names.begin(), names.end(), "Handover") == names.end());
 }
 
+// Init states InReach of the table only; the written Pick speaks of reach of the block. The
+// world's reading of that kind of atom completes the init, as it does for predicates the author
+// never mentions; else the plans would take every block to be out of reach.
+TEST_CASE("init is completed from sensing for a mentioned predicate's atoms of a kind it never states") {
+  std::string text = blocksWith(R"(
+action Pick(r: arm, x: block, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x), InReach(r, x);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Stack(r: arm, x: block, s: block) {
+  pre: Holding(r, x), Clear(s);
+  add: On(x, s), HandEmpty(r), Clear(x);
+  del: Holding(r, x), Clear(s);
+  policy: place_on;
+}
+)");
+  const std::string init = "init: HandEmpty(panda),";
+  text.replace(text.find(init), init.size(), "init: HandEmpty(panda), InReach(panda, table),");
+  auto d = checkText(text);
+  GroundResult r = groundFake(*d);
+  for (const TaskOutcome& t : r.tasks) INFO(t.name << ": " << t.missing);
+  CHECK(r.complete);
+  REQUIRE(r.init_completions.size() == 1);
+  std::vector<std::string> completed;
+  for (const model::GroundLiteral& l : r.init_completions[0])
+    completed.push_back(r.domain->toString(l, r.domain->task_sets[0]));
+  CHECK(std::find(completed.begin(), completed.end(), "InReach(panda, a)") != completed.end());
+}
+
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {
   // Every holes, bare and defects variant of the seven task sets, in the symbolic world: the
   // engine must always end with a report, complete or not (a proposer once kept a reference
