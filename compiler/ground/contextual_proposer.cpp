@@ -289,7 +289,7 @@ class ContextualProposer : public ModelProposer {
   // The effect a task needs belongs to a narrower type of one of its parameters (typedEffect):
   // the copy of the schema with that type is asked to add it, starting from the trials that fit
   // it; the schema keeps what it does elsewhere. nullopt: not such an effect (or the schema is a
-  // copy already, or its model was written).
+  // copy already, its add clause was written, or a copy of that name exists).
   std::optional<std::size_t> requireAddOfType(GroundingContext& ctx, std::uint32_t schema,
                                               const Literal& lifted, const GroundLiteral& needed,
                                               const model::TaskSet& set) {

@@ -38,7 +38,9 @@ struct Schema {
   model::ActionSchema decl;             // name, params, clauses as given (holes), policies, cost
   model::ActionId source = model::kNone;  // the input domain's action, kNone when derived
   bool derived = false;                 // made from a policy template
-  std::size_t extensions = 0;           // parameters gained for an object it does not bind
+  // Parameters gained for an object it does not bind (a typed copy counts only its own; the
+  // cache key leaves out the last `extensions` parameters of a derived schema).
+  std::size_t extensions = 0;
   bool specialized = false;             // a copy of another with a parameter's type narrowed
 
   // A derived schema gains at most one parameter (see ContextualProposer::requireAddOfType for
