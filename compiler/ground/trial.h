@@ -44,7 +44,10 @@ struct TrialResult {
   bool policy_succeeded = false;          // the policy ran to its end (no primitive failed)
   std::string failure_reason;             // from the primitive that failed
   // Numeric feedback for the hyperparameter search, e.g. {"position_error_m", 0.004}: smaller is
-  // better. Runners report what they measure; the sampler uses the sum.
+  // better. Runners report what they measure; the sampler uses the sum. The simulation reports
+  // the largest hand-to-target distance, and for a policy that failed "unfinished_fraction":
+  // the part of its steps left undone (a path that left the workspace part-way counts as done
+  // up to there).
   std::vector<std::pair<std::string, double>> errors;
   double simulated_seconds = 0;
   double wall_seconds = 0;

@@ -4,6 +4,7 @@
 // the arm runs into something (runtime/arm/collision_watch.h), and succeeds on arrival.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -45,7 +46,10 @@ class HandMotion : public PrimitiveStep {
     const JointVector q0 =
         current.q.size() == arm_->chain.dof() ? current.q : JointVector(world.q(robot_));
     MotionPlan plan = planMotion(world, q0);
-    if (!plan.ok) return finish(StepStatus::Failure, what_ + std::string(": ") + plan.reason);
+    if (!plan.ok) {
+      outcome_.completed = plan.feasible_fraction;
+      return finish(StepStatus::Failure, what_ + std::string(": ") + plan.reason);
+    }
     target_ = arm_->base * plan.target;
     outcome_.has_target = true;
     outcome_.target = target_.translation();
@@ -61,6 +65,8 @@ class HandMotion : public PrimitiveStep {
   StepStatus tick(sim::World& world, double dt) override {
     elapsed_ += dt;
     outcome_.duration = elapsed_;
+    if (trajectory_.duration() > 0)
+      outcome_.completed = std::min(1.0, elapsed_ / trajectory_.duration());
     measure(world);
     if (held_ && world.heldObject(robot_) != held_)
       return finish(StepStatus::Failure,

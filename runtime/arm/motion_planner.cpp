@@ -12,6 +12,26 @@ namespace {
 // known path (a joint-space move chosen at 2x swept a Panda's hand through a block).
 constexpr double kSlowLine = 20.0;
 constexpr double kSlowLineFactor = 4.0;
+constexpr int kNudgedSeeds = 6;
+constexpr double kNudge = 0.3;  // rad (m for a prismatic joint: the torso stays in its range)
+
+// Where the IK of a joint-space reach starts: the present configuration and the middle of the
+// joint ranges (the reach's own choice), then, for the alternatives, the present configuration
+// nudged by kNudge in a few fixed patterns. The present configuration may be singular (a Fetch's
+// arm stretched out straight at zero), and a descent from a singular start ends on whichever
+// branch millimetres decide: a torso 3 mm higher gave the Fetch a wrist-flipped grip on a door
+// handle, from which the door's arc ran into the shoulder pan's limit at 75°. The nudged starts
+// find the other branches near the present one.
+std::vector<JointVector> reachSeeds(const KinematicChain& chain, const JointVector& q_start) {
+  std::vector<JointVector> seeds{q_start, chain.centreConfiguration()};
+  for (int pattern = 0; pattern < kNudgedSeeds; ++pattern) {
+    JointVector q = q_start;
+    const double sign = pattern % 2 ? 1.0 : -1.0;
+    for (int i = 0; i < q.size(); ++i) q[i] += sign * kNudge * ((i + pattern) % 3 - 1);
+    seeds.push_back(chain.clampToLimits(q));
+  }
+  return seeds;
+}
 
 }  // namespace
 
@@ -39,6 +59,7 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
     IkResult solved = solveIk(chain, waypoint, knots.back(), ik);
     if (!solved.ok) {
       plan.final_ik = solved;
+      plan.feasible_fraction = static_cast<double>(k - 1) / pieces;
       plan.reason = "the straight line to the target leaves the arm's workspace " +
                     std::to_string(static_cast<int>(std::lround(s * length * 1000))) +
                     " mm along: " + solved.reason;
@@ -46,6 +67,7 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
     }
     if ((solved.q - knots.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
       plan.final_ik = solved;
+      plan.feasible_fraction = static_cast<double>(k - 1) / pieces;
       plan.reason = "the straight line to the target needs the arm to flip its configuration";
       return plan;
     }
@@ -57,6 +79,7 @@ MotionPlan planStraightLine(const KinematicChain& chain, const JointVector& q_st
                                 1.875 * turn / options.max_rotation_speed);
   plan.trajectory.append(chain, JointPath(std::move(knots)), options.limits, paced);
   plan.ok = true;
+  plan.feasible_fraction = 1;
   return plan;
 }
 
@@ -82,6 +105,7 @@ MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_s
     IkResult solved = solveIk(chain, waypoints[k], knots.back(), ik);
     if (!solved.ok || (solved.q - knots.back()).cwiseAbs().maxCoeff() > options.max_joint_jump) {
       plan.final_ik = solved;
+      plan.feasible_fraction = static_cast<double>(k) / waypoints.size();
       plan.reason = "the path leaves the arm's workspace " +
                     std::to_string(static_cast<int>(std::lround(length * 1000))) + " mm along" +
                     (solved.ok ? std::string(": the arm would have to flip its configuration")
@@ -95,6 +119,7 @@ MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_s
                                 1.875 * turn / options.max_rotation_speed);
   plan.trajectory.append(chain, JointPath(std::move(knots)), options.limits, paced);
   plan.ok = true;
+  plan.feasible_fraction = 1;
   return plan;
 }
 
@@ -105,17 +130,25 @@ double planCost(const KinematicChain& chain, const JointVector& q_start, const M
 }
 
 MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
-                     const Eigen::Isometry3d& target, const MotionOptions& options) {
+                     const Eigen::Isometry3d& target, const MotionOptions& options,
+                     std::vector<MotionPlan>* alternatives) {
   MotionPlan line = planStraightLine(chain, q_start, target, options);
+  if (alternatives && line.ok) alternatives->push_back(line);
   if (!options.allow_joint_space_fallback) return line;
   // A line that winds the arm through its redundancy (a Fetch starting with its arm stretched
   // out and the hand turning 90° on the way: 294 s for 0.6 m) loses to a joint-space move.
-  if (line.ok && line.trajectory.duration() <= kSlowLine) return line;
+  if (line.ok && line.trajectory.duration() <= kSlowLine && !alternatives) return line;
 
   MotionPlan plan;
   plan.target = target;
-  for (const JointVector& seed : {q_start, chain.centreConfiguration()}) {
-    IkResult solved = solveIk(chain, target, seed, options.ik);
+  const std::vector<JointVector> seeds = reachSeeds(chain, q_start);
+  for (std::size_t n = 0; n < seeds.size(); ++n) {
+    if (n >= 2 && !alternatives) break;
+    // The nudged starts only add alternatives: no random restarts, no reason when they fail.
+    IkOptions ik = options.ik;
+    if (n >= 2) ik.restarts = 0;
+    IkResult solved = solveIk(chain, target, seeds[n], ik);
+    if (!solved.ok && n >= 2) continue;
     if (!solved.ok) {
       if (plan.reason.empty()) plan.reason = solved.reason;
       if (!plan.ok) plan.final_ik = std::move(solved);
@@ -123,17 +156,20 @@ MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
     }
     MotionPlan candidate;
     candidate.ok = true;
+    candidate.feasible_fraction = 1;
     candidate.target = target;
     candidate.trajectory.append(chain, JointPath({q_start, solved.q}), options.limits);
     candidate.final_ik = std::move(solved);
-    if (!plan.ok ||
-        planCost(chain, q_start, candidate, options) < planCost(chain, q_start, plan, options))
+    if (alternatives) alternatives->push_back(candidate);
+    if (n < 2 && (!plan.ok || planCost(chain, q_start, candidate, options) <
+                                  planCost(chain, q_start, plan, options)))
       plan = std::move(candidate);
   }
-  if (line.ok &&
-      (!plan.ok || line.trajectory.duration() <= kSlowLineFactor * plan.trajectory.duration()))
+  if (line.ok && (line.trajectory.duration() <= kSlowLine || !plan.ok ||
+                  line.trajectory.duration() <= kSlowLineFactor * plan.trajectory.duration()))
     return line;
   if (plan.ok) plan.reason.clear();
+  if (!plan.ok) plan.feasible_fraction = line.feasible_fraction;  // how near the line came
   return plan;
 }
 

@@ -34,6 +34,9 @@ struct MotionPlan {
   bool straight_line = false;  // false: a joint-space move
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   IkResult final_ik;   // the solve for the target pose
+  // When !ok: the fraction of a line's or path's length that could be planned before it left
+  // the workspace (for a reach with no solution, its line's); 1 when ok.
+  double feasible_fraction = 0;
   std::string reason;  // when !ok: why, for the user (IK's reason when IK failed)
 };
 
@@ -55,7 +58,11 @@ double planCost(const KinematicChain& chain, const JointVector& q_start, const M
                 const MotionOptions& options);
 
 // A straight line if possible, else (when allowed) a joint-space move.
+// With `alternatives`, every feasible move it considered is appended there too (the line when it
+// plans, the joint-space move to each IK solution, also from the start nudged in fixed patterns)
+// for a caller that knows more about what comes next; the plan returned is the same.
 MotionPlan planReach(const KinematicChain& chain, const JointVector& q_start,
-                     const Eigen::Isometry3d& target, const MotionOptions& options = {});
+                     const Eigen::Isometry3d& target, const MotionOptions& options = {},
+                     std::vector<MotionPlan>* alternatives = nullptr);
 
 }  // namespace btgc::arm

@@ -55,6 +55,20 @@ TEST_CASE("a reach to an unreachable point fails with the IK reason") {
   CHECK(plan.reason.find("beyond the arm's reach") != std::string::npos);
 }
 
+TEST_CASE("a line that leaves the workspace says how far along it could be planned") {
+  // From 45 cm out to 1.3 m: a Panda reaches about 85 cm, so a little under half the line plans.
+  const KinematicChain chain = testing::pandaChain();
+  const IkResult start = solveIk(chain, topDown(0.45, 0, 0.2), readyPose());
+  REQUIRE(start.ok);
+  const MotionPlan far = planStraightLine(chain, start.q, topDown(1.3, 0, 0.2));
+  CHECK_FALSE(far.ok);
+  CHECK(far.feasible_fraction > 0.2);
+  CHECK(far.feasible_fraction < 0.6);
+  const MotionPlan near = planStraightLine(chain, start.q, topDown(0.55, 0, 0.2));
+  REQUIRE(near.ok);
+  CHECK(near.feasible_fraction == 1);
+}
+
 TEST_CASE("a reach across the workspace moves the hand between two top-down poses") {
   const KinematicChain chain = testing::pandaChain();
   const IkResult start = solveIk(chain, topDown(0.45, -0.25, 0.15), readyPose());

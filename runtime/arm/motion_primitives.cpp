@@ -8,6 +8,32 @@
 
 namespace btgc::arm {
 namespace {
+// The arc a hand at `target` would follow with a hinged door's handle: the door's hinge, and the
+// angle from where the door stands to the further of its limits (at most kArcToCheck), when
+// the target is at a handle or straight above it (the approach before gripping it).
+struct HandleArc {
+  Eigen::Vector3d axis, origin;
+  double angle = 0;
+};
+constexpr double kArcToCheck = 2 * M_PI / 3;
+constexpr double kHandleAbove = 0.20;  // m: how far above a handle a reach still goes to it
+
+std::optional<HandleArc> handleArcAt(const sim::World& world, const Eigen::Vector3d& target) {
+  for (sim::BodyIndex b = 0; b < world.bodyCount(); ++b) {
+    if (world.role(b) != model::BodyRole::Fixture) continue;
+    const auto joint = world.articulation(b);
+    const auto handle = world.linkPose(b, "handle");
+    if (!joint || !joint->revolute || !handle) continue;
+    const Eigen::Vector3d d = target - handle->translation();
+    if (d.head<2>().norm() > 0.01 || d.z() < -0.01 || d.z() > kHandleAbove) continue;
+    const bool opening = joint->position - joint->lower < joint->upper - joint->position;
+    const double room = opening ? joint->upper - joint->position : joint->position - joint->lower;
+    return HandleArc{joint->axis, joint->origin,
+                     (opening ? 1.0 : -1.0) * std::min(room, kArcToCheck)};
+  }
+  return std::nullopt;
+}
+
 class Reach : public HandMotion {
  public:
   Reach(sim::BodyIndex robot, const Eigen::Vector3d& target, double yaw)
@@ -15,12 +41,15 @@ class Reach : public HandMotion {
 
  protected:
   MotionPlan planMotion(const sim::World& world, const JointVector& q0) override {
+    const std::optional<HandleArc> arc = handleArcAt(world, target_);
     MotionPlan best;
+    std::vector<MotionPlan> alternatives;
     for (double yaw : {yaw_, yaw_ + M_PI}) {
       Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
       goal.translation() = target_;
       goal.linear() = topDownOrientation(yaw);
-      MotionPlan plan = planReach(arm().chain, q0, arm().toBase(goal), options().motion);
+      MotionPlan plan = planReach(arm().chain, q0, arm().toBase(goal), options().motion,
+                                  arc ? &alternatives : nullptr);
       if (!plan.ok) {
         if (best.reason.empty()) best.reason = plan.reason;  // the reason for the yaw asked for
         continue;
@@ -30,10 +59,38 @@ class Reach : public HandMotion {
                           planCost(arm().chain, q0, best, options().motion))
         best = std::move(plan);
     }
+    if (!arc || !best.ok) return best;
+    // At a door's handle, the posture is the one from which the hand can follow the handle
+    // round furthest (the reach's own choice when it does as well as any).
+    double best_reach = arcFollowed(*arc, best);
+    for (MotionPlan& alternative : alternatives) {
+      if (best_reach >= 1) break;
+      const double reach = arcFollowed(*arc, alternative);
+      if (reach > best_reach + 1e-9) {
+        best_reach = reach;
+        best = std::move(alternative);
+      }
+    }
     return best;
   }
 
  private:
+  // The fraction of the arc the hand could follow from where the plan leaves it (0..1).
+  double arcFollowed(const HandleArc& arc, const MotionPlan& plan) const {
+    const JointVector& q = plan.trajectory.finalConfiguration();
+    const Eigen::Isometry3d start = arm().base * arm().chain.tipPose(q);
+    const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(arc.angle) / kArcChord)));
+    std::vector<Eigen::Isometry3d> poses;
+    for (int k = 1; k <= chords; ++k) {
+      Eigen::Isometry3d pose = start;
+      pose.translation() =
+          arc.origin + Eigen::AngleAxisd(arc.angle * k / chords, arc.axis) * (start.translation() - arc.origin);
+      poses.push_back(arm().toBase(pose));
+    }
+    return planCartesianPath(arm().chain, q, poses, options().motion).feasible_fraction;
+  }
+
+  static constexpr double kArcChord = 6 * M_PI / 180;  // coarser than a swing's: a check only
   Eigen::Vector3d target_;
   double yaw_;
 };

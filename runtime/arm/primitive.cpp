@@ -57,6 +57,7 @@ Value Value::ofText(std::string t) {
 StepStatus PrimitiveStep::finish(StepStatus status, std::string reason) {
   outcome_.status = status;
   outcome_.reason = std::move(reason);
+  if (status == StepStatus::Success) outcome_.completed = 1;
   return status;
 }
 

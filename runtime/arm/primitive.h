@@ -55,6 +55,10 @@ struct StepOutcome {
   double position_error = 0;     // m, measured TCP to target when the step ended
   double orientation_error = 0;  // rad
   double duration = 0;           // s of world time the step took
+  // How much of the step was done when it ended: 1 on success; on failure, how far it got (the
+  // part of a path planned before it left the workspace, of a trajectory tracked before a
+  // collision stopped it), 0 when nothing tells. Feedback for the hyperparameter search.
+  double completed = 0;
 };
 
 class PrimitiveStep {

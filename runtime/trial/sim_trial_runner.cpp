@@ -391,6 +391,17 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
   for (const arm::StepReport& s : report.steps)
     if (s.outcome.has_target) error = std::max(error, s.outcome.position_error);
   result.errors.push_back({"position_error_m", error});
+  if (!result.policy_succeeded && report.failed_step && !policy.steps.empty()) {
+    // How much of the policy was left when it failed: a door swung to 75° of an asked 110°
+    // before the arm ran out of reach is nearer success than one that stopped at 30°, and
+    // nearer still with a smaller angle asked. The steps before the failed one all finished.
+    double completed = 0;
+    for (const arm::StepReport& s : report.steps)
+      if (s.index == *report.failed_step) completed = s.outcome.completed;
+    const double done = static_cast<double>(*report.failed_step) + completed;
+    result.errors.push_back(
+        {"unfinished_fraction", 1 - done / static_cast<double>(policy.steps.size())});
+  }
   world->settle(options.settle_after);
   result.simulated_seconds = world->time() - t0;
   result.end = senseAll(domain, set, *world, sensor, sensed);

@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -143,7 +144,7 @@ action Put(r: arm, x: block, s: place) {
 TEST_CASE("a random scenario keeps the requested literals and varies the rest") {
   Sim sim(ground::testing::blocksWith(kHoles));
   std::set<std::vector<ground::Atom>> seen;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     TrialRequest r;
     r.start = {sim.literal("Holding", {"panda", "a"}), sim.literal("Clear", {"c"})};
     r.randomize_others = true;
@@ -252,4 +253,50 @@ action PutAt(r: arm, x: block, s: place) { pre: ?; add: ?; del: ?; policy: place
 }
 
 }  // namespace
+
+TEST_CASE("a door opened from a set-up start, and one asked to open beyond the arm's reach") {
+  // Tidy Home: the Fetch set up in front of the cabinet (its arm stretched out at zero), the door
+  // shut. The door reads open from 85°. A 90° swing opens it: the reach to the handle takes the
+  // posture from which its arc can be followed, not the wrist-flipped one the IK's descent from
+  // the singular start gave, from which the arc ran into the shoulder pan's limit at 75°.
+  // Asked for 150° or 165°,
+  // the arm follows the handle to about 135° and stops; the larger angle leaves more of the
+  // policy undone, which tells the hyperparameter search which way to go.
+  Sim sim(exampleText("tidy_home.btg"));
+  auto open = [&](double degrees) {
+    TrialRequest r;
+    r.policy = *sim.domain->findPolicy("open_door");
+    r.objects = {sim.object("fetch"), sim.object("cabinet")};
+    r.hyperparameters = {degrees * M_PI / 180, 0.08};
+    r.start = {sim.literal("On", {"book", "table"}), sim.literal("On", {"banana", "table"}),
+               sim.literal("On", {"pen", "breakfast_table"}), sim.literal("HandEmpty", {"fetch"}),
+               sim.literal("InReach", {"fetch", "cabinet"}), sim.literal("IsClosed", {"cabinet"}),
+               sim.literal("IsClosed", {"fridge"})};
+    r.randomize_others = false;
+    r.closed = {*sim.domain->findPredicate("On"), *sim.domain->findPredicate("InReach")};
+    r.seed = 1;
+    TrialResult t = sim.runner->run(r);
+    INFO(t.failure_reason);
+    REQUIRE(t.realized);
+    return t;
+  };
+  auto unfinished = [](const TrialResult& t) {
+    for (const auto& [name, value] : t.errors)
+      if (name == "unfinished_fraction") return value;
+    return -1.0;
+  };
+  const TrialResult right = open(90);
+  INFO(right.failure_reason);
+  CHECK(right.policy_succeeded);
+  CHECK(right.end.holds(sim.atom("IsOpen", {"cabinet"})));
+  CHECK(unfinished(right) == -1.0);  // reported only for a failure
+  const TrialResult far = open(150), farther = open(165);
+  REQUIRE_FALSE(far.policy_succeeded);
+  REQUIRE_FALSE(farther.policy_succeeded);
+  CHECK(far.failure_reason.find("swing") != std::string::npos);
+  CHECK(unfinished(far) > 0);
+  CHECK(unfinished(far) < unfinished(farther));
+  CHECK(unfinished(farther) < 1);
+}
+
 }  // namespace btgc::trial
