@@ -62,15 +62,7 @@ class Swing : public FixtureMotion {
       *reason = "the gripped part slides; use pull or push";
       return std::nullopt;
     }
-    const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(angle_) / kChord)));
-    std::vector<Eigen::Isometry3d> poses;
-    for (int k = 1; k <= chords; ++k) {
-      const Eigen::AngleAxisd turn(angle_ * k / chords, joint->axis);
-      Eigen::Isometry3d pose = start;
-      pose.translation() = hinge_ + turn * (start.translation() - hinge_);
-      poses.push_back(pose);  // the hand keeps its orientation; the handle turns in the grip
-    }
-    return poses;
+    return arcWaypoints(start, hinge_, joint->axis, angle_, kChord);
   }
 
  private:

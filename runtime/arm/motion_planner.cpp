@@ -123,6 +123,21 @@ MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_s
   return plan;
 }
 
+std::vector<Eigen::Isometry3d> arcWaypoints(const Eigen::Isometry3d& start,
+                                            const Eigen::Vector3d& origin,
+                                            const Eigen::Vector3d& axis, double angle,
+                                            double chord) {
+  const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(angle) / chord)));
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 1; k <= chords; ++k) {
+    Eigen::Isometry3d pose = start;
+    pose.translation() =
+        origin + Eigen::AngleAxisd(angle * k / chords, axis) * (start.translation() - origin);
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
 double planCost(const KinematicChain& chain, const JointVector& q_start, const MotionPlan& plan,
                 const MotionOptions& options) {
   const JointVector& q = plan.trajectory.finalConfiguration();

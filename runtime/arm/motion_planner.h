@@ -52,6 +52,14 @@ MotionPlan planCartesianPath(const KinematicChain& chain, const JointVector& q_s
                              const std::vector<Eigen::Isometry3d>& waypoints,
                              const MotionOptions& options = {});
 
+// The hand's poses along an arc of `angle` (rad, signed) about the axis through `origin`, one per
+// chord of at most `chord` rad, the last at the arc's end; the hand keeps its orientation (a
+// door's handle turns in the grip). Any frame, the same for all arguments.
+std::vector<Eigen::Isometry3d> arcWaypoints(const Eigen::Isometry3d& start,
+                                            const Eigen::Vector3d& origin,
+                                            const Eigen::Vector3d& axis, double angle,
+                                            double chord);
+
 // How good a plan's end posture is: its limit proximity plus motion_weight × |q_end − q_start|².
 // Lower is better; used to choose among alternative goals.
 double planCost(const KinematicChain& chain, const JointVector& q_start, const MotionPlan& plan,

@@ -79,14 +79,9 @@ class Reach : public HandMotion {
   double arcFollowed(const HandleArc& arc, const MotionPlan& plan) const {
     const JointVector& q = plan.trajectory.finalConfiguration();
     const Eigen::Isometry3d start = arm().base * arm().chain.tipPose(q);
-    const int chords = std::max(1, static_cast<int>(std::ceil(std::abs(arc.angle) / kArcChord)));
     std::vector<Eigen::Isometry3d> poses;
-    for (int k = 1; k <= chords; ++k) {
-      Eigen::Isometry3d pose = start;
-      pose.translation() =
-          arc.origin + Eigen::AngleAxisd(arc.angle * k / chords, arc.axis) * (start.translation() - arc.origin);
+    for (const Eigen::Isometry3d& pose : arcWaypoints(start, arc.origin, arc.axis, arc.angle, kArcChord))
       poses.push_back(arm().toBase(pose));
-    }
     return planCartesianPath(arm().chain, q, poses, options().motion).feasible_fraction;
   }
 

@@ -259,9 +259,8 @@ TEST_CASE("a door opened from a set-up start, and one asked to open beyond the a
   // shut. The door reads open from 85°. A 90° swing opens it: the reach to the handle takes the
   // posture from which its arc can be followed, not the wrist-flipped one the IK's descent from
   // the singular start gave, from which the arc ran into the shoulder pan's limit at 75°.
-  // Asked for 150° or 165°,
-  // the arm follows the handle to about 135° and stops; the larger angle leaves more of the
-  // policy undone, which tells the hyperparameter search which way to go.
+  // Asked for 150° or 165°, the arm follows the handle to about 135° and stops; the larger angle
+  // leaves more of the policy undone, which tells the hyperparameter search which way to go.
   Sim sim(exampleText("tidy_home.btg"));
   auto open = [&](double degrees) {
     TrialRequest r;
