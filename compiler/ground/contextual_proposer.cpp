@@ -36,6 +36,11 @@ namespace {
 constexpr std::size_t kProbeTrials = 8;      // first evidence for a schema with holes
 constexpr std::size_t kTargetedTrials = 4;   // per schema and needed literal
 constexpr std::size_t kContextBudget = 32;   // trials per feedback cycle for context work
+
+// A probe may run more trials than the budget has left (a batch is not cut): the budget stops at
+// zero, it does not wrap round to "unlimited".
+void spend(std::size_t& budget, std::size_t trials) { budget -= std::min(budget, trials); }
+
 // Trials without a precondition that must have run before it is dropped: in the simulation most
 // starts of a strange situation do not set up, and one lucky trial is no evidence.
 constexpr std::size_t kMinRelaxEvidence = 2;
@@ -223,6 +228,16 @@ class ContextualProposer : public ModelProposer {
       if (!seen) continue;
       if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
     }
+    // Then a verified action that consumes it, which may be a toggle (press_switch switches off
+    // what is on): started where it is false, its policy may make it true, in another situation.
+    for (const Option& o : options) {
+      if (budget < kTargetedTrials || ctx.stopRequested()) break;
+      const SchemaState& s = ctx.schemas[o.schema];
+      if (s.verified && s.schema.decl.pre.hole && contains(s.verified->model.pre, o.lifted) &&
+          contains(s.verified->model.del, o.lifted))
+        if (std::size_t n = toggledBack(ctx, o.schema, o.lifted, o.partial, needed, set, budget))
+          return n;
+    }
     // Then experiments: the first few candidate schemas from starts where the literal is false.
     std::size_t proposed = 0, tried = 0;
     for (const Option& o : options) {
@@ -245,7 +260,7 @@ class ContextualProposer : public ModelProposer {
         // in the hand, which only the end of a Pick trial has (in the physics, random starts
         // with an object in the hand are rare).
         q.created_first = true;
-        budget -= probe(ctx, q, "achieve " + ctx.domain.toString(needed, set));
+        spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
         std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
         for (const LiftedTrial& t : ctx.lifted(o.schema))
           seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
@@ -254,6 +269,39 @@ class ContextualProposer : public ModelProposer {
       if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
     }
     return proposed;
+  }
+
+  // The model of the schema's trials started where `consumed` was false (experiments first when
+  // none of them made it true), when that model adds something else: the other way round of a
+  // toggle, a variant of the verified schema (reinduceWithout, proposeVariant).
+  std::size_t toggledBack(GroundingContext& ctx, std::uint32_t schema, const Literal& consumed,
+                          const std::vector<ObjectIndex>& partial, const GroundLiteral& needed,
+                          const model::TaskSet& set, std::size_t& budget) {
+    const std::optional<std::size_t> index = indexOf(ctx.schemas[schema].space, consumed);
+    if (!index) return 0;
+    auto without = [&](bool* made_true) {
+      std::vector<std::size_t> ids;
+      for (const LiftedTrial& t : ctx.lifted(schema)) {
+        if (!t.record->result.realized || t.start[*index]) continue;
+        ids.push_back(t.record->id);
+        if (t.ran() && t.end[*index]) *made_true = true;
+      }
+      return ids;
+    };
+    bool made_true = false;
+    std::vector<std::size_t> ids = without(&made_true);
+    if (!made_true) {
+      std::vector<model::Literal>& probed = ctx.schemas[schema].toggle_probed;
+      if (budget < kTargetedTrials || contains(probed, consumed)) return 0;
+      probed.push_back(consumed);
+      StartQuery q = startsWhere(schema, kTargetedTrials, experimentStarts(ctx, schema, consumed).front());
+      q.partial = partial;
+      q.created_first = true;
+      spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
+      ids = without(&made_true);
+      if (!made_true) return 0;
+    }
+    return reinduceWithout(ctx, schema, consumed, ids);
   }
 
   // Where to try whether a schema's policy makes `wanted` true: starts where it is false and the
@@ -404,7 +452,7 @@ class ContextualProposer : public ModelProposer {
     StartQuery q = startsWhere(schema, 2 * kTargetedTrials, holds);
     for (const model::Term& t : pre.args)
       if (t.kind == model::Term::Kind::Param) q.balance_types.push_back(t.param);
-    budget -= probe(ctx, q, "relax " + text);
+    spend(budget, probe(ctx, q, "relax " + text));
     std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
     std::vector<JudgedTrial> judged;
     for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids))
@@ -487,10 +535,18 @@ class ContextualProposer : public ModelProposer {
                              const std::string& why) {
     const SchemaState& s = ctx.schemas[schema];
     const std::string name = s.schema.name(ctx.domain);
+    // The literal named: one the verified action makes true or false (the other way round of a
+    // toggle is where the switch is off, not where the device is clear), then a positive one.
+    const ActionModel& verified = s.verified->model;
+    auto rank = [&](const Literal& l) {
+      Literal positive = l;
+      positive.negated = false;
+      const bool changed = contains(verified.add, positive) || contains(verified.del, positive);
+      return (changed ? 2 : 0) + (l.negated ? 0 : 1);
+    };
     std::optional<Literal> distinct;
     for (const Literal& l : m.pre)
-      if (!contains(s.verified->model.pre, l) && (!distinct || (distinct->negated && !l.negated)))
-        distinct = l;
+      if (!contains(verified.pre, l) && (!distinct || rank(l) > rank(*distinct))) distinct = l;
     if (!distinct) return 0;
     const std::string variant_name =
         name + "_" + (distinct->negated ? "not" : "") +

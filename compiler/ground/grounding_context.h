@@ -40,6 +40,7 @@ struct SchemaState {
   std::vector<std::string> proposed;     // texts of every model proposed for it
   std::vector<std::string> rejected;     // texts of models whose verification failed
   std::vector<std::string> relaxations;  // relaxed models already tried
+  std::vector<model::Literal> toggle_probed;  // consumed literals tried the other way round
   // Preconditions trials showed it does without (dropped, or split off with a narrower type):
   // not to be added back by narrowing to a situation (evidence_model.h).
   std::vector<model::Literal> relaxed_away;

@@ -583,6 +583,39 @@ action PourInto(r: arm, src: vessel, dst: vessel) {
   CHECK(pours >= 2);
 }
 
+TEST_CASE("a toggle learned one way round is tried the other way when a task needs that") {
+  // press_switch switches on what is off and off what is on. Whichever way its first trials
+  // taught it, one task needs the other: the action that consumes the literal is tried from
+  // starts where it is false, and the other situation becomes a variant.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Grounded g = ground(R"(
+domain lamps;
+import "std/household.btg";
+scene room {
+  robot panda: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture lamp1: device = box(20cm, 20cm, 30cm) at (0.5, -0.2, 0.15) keypoint button = (0, 0, 16cm);
+  fixture lamp2: device = box(20cm, 20cm, 30cm) at (0.5, 0.2, 0.15) keypoint button = (0, 0, 16cm);
+}
+tasks Switch in room {
+  init: HandEmpty(panda), InReach(panda, lamp1), InReach(panda, lamp2),
+        IsSwitchedOn(lamp1), IsSwitchedOff(lamp2);
+  task off: goal IsSwitchedOff(lamp1);
+  task on:  goal IsSwitchedOn(lamp2);
+  task swap: goal IsSwitchedOff(lamp1), IsSwitchedOn(lamp2);
+}
+action Press(r: arm, d: device) {
+  pre: ?;
+  add: ?;
+  del: ?;
+  policy: press_switch;
+}
+)", {}, seed);
+    INFO("seed " << seed << "\n" << g.refinements());
+    CHECK(g.result.complete);
+    CHECK(g.result.consistent);
+  }
+}
+
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
   std::string blocks = testing::blocksWith("");
   std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks
