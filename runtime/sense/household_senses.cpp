@@ -49,8 +49,12 @@ bool realizeDoorClosed(RealizeContext& ctx, const SenseArgs& a, bool value) {
   return realizeArticulation(ctx, a[0], value ? 0.0 : kRealizedAjar, value ? "close" : "open");
 }
 
-bool realizeSwitch(RealizeContext& ctx, BodyIndex d, bool on) {
+// A body without a switch is neither on nor off: asked for either not to hold, it already
+// does (a random start for Cook Meal asks it of every table, whose fixture type IsSwitchedOn
+// takes); asked for either to hold, it cannot.
+bool realizeSwitch(RealizeContext& ctx, BodyIndex d, bool on, bool holds_now, bool wanted) {
   sim::World& w = ctx.world();
+  if (holds_now == wanted) return true;
   if (!w.hasSwitch(d)) return ctx.fail(w.name(d) + " has no switch (a `button` keypoint or link)");
   w.setSwitchedOn(d, on);
   return true;
@@ -207,7 +211,8 @@ void addHouseholdSenses(SenseRegistry& registry) {
                   return w.switchedOn(a[0]);
                 },
                 [](RealizeContext& ctx, const SenseArgs& a, bool value) {
-                  return realizeSwitch(ctx, a[0], value);
+                  const sim::World& w = ctx.world();
+                  return realizeSwitch(ctx, a[0], value, w.switchedOn(a[0]), value);
                 },
                 0,
                 "d's switch is on (a press toggles it)"});
@@ -217,7 +222,9 @@ void addHouseholdSenses(SenseRegistry& registry) {
                   return w.hasSwitch(a[0]) && !w.switchedOn(a[0]);
                 },
                 [](RealizeContext& ctx, const SenseArgs& a, bool value) {
-                  return realizeSwitch(ctx, a[0], !value);
+                  const sim::World& w = ctx.world();
+                  return realizeSwitch(ctx, a[0], !value,
+                                       w.hasSwitch(a[0]) && !w.switchedOn(a[0]), value);
                 },
                 0,
                 "d has a switch and it is off"});

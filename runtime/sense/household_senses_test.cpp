@@ -72,6 +72,20 @@ TEST_CASE("switched_on follows the press rule; only fixtures with a button have 
   CHECK_FALSE(k("IsSwitchedOff(table)"));
 }
 
+TEST_CASE("a fixture without a switch is set up neither on nor off, and not either") {
+  Kitchen k;
+  RealizeResult r = realizeState(
+      *k.world, k.sensor,
+      {k.example.literal("not IsSwitchedOn(table)"), k.example.literal("not IsSwitchedOff(table)")},
+      {});
+  for (const std::string& p : r.problems) MESSAGE(p);
+  CHECK(r.ok);  // both hold as it stands: nothing to do
+  r = realizeState(*k.world, k.sensor, {k.example.literal("IsSwitchedOff(table)")}, {});
+  CHECK_FALSE(r.ok);
+  REQUIRE_FALSE(r.problems.empty());
+  CHECK(r.problems.front().find("table has no switch") != std::string::npos);
+}
+
 TEST_CASE("inside: the centre in the interior box, not held; a drawer carries what it holds") {
   Kitchen k;
   const sim::BodyIndex a = k.example.body("a"), chest = k.example.body("chest");
