@@ -193,15 +193,57 @@ class ContextualProposer : public ModelProposer {
     return partial;
   }
 
+  // A schema that may add a needed literal: its lifted form, and the objects it binds.
+  struct Option {
+    std::uint32_t schema;
+    Literal lifted;
+    std::vector<ObjectIndex> partial;
+  };
+
+  // Whether the trials say enough to ask the schema to add the literal. Once achieved for one
+  // type of a parameter and never for four others (put_inside into the open oven, onto tables),
+  // it is one trial short of an effect of that type (typedEffect): asked now, the schema would
+  // be asked to add it everywhere and fail. So the trial that achieved it is replicated first:
+  // the same objects, and every atom that names one of them as it was at its start (the oven
+  // open, which a random start seldom has, and which no literal over `c: surface` can say).
+  // False when the budget has no room for that this cycle.
+  bool enoughOfType(GroundingContext& ctx, const Option& o, const GroundLiteral& needed,
+                    const model::TaskSet& set, std::size_t& budget) {
+    const SchemaState& s = ctx.schemas[o.schema];
+    if (!s.schema.decl.add.hole || s.schema.specialized || typedEffect(ctx, o.schema, o.lifted) ||
+        !typedEffect(ctx, o.schema, o.lifted, 1))
+      return true;
+    const std::optional<std::size_t> index = indexOf(s.space, o.lifted);
+    if (!index || s.schema.decl.policies.empty()) return true;
+    if (budget < kTargetedTrials / 2 || ctx.stopRequested()) return false;
+    for (const LiftedTrial& t : ctx.lifted(o.schema)) {
+      if (!t.ran() || t.start[*index] || !t.end[*index]) continue;
+      const TrialRecord& achieved = *t.record;
+      auto names = [&](const Atom& a) {
+        return std::any_of(a.args.begin(), a.args.end(), [&](ObjectIndex x) {
+          return std::find(achieved.binding.begin(), achieved.binding.end(), x) != achieved.binding.end();
+        });
+      };
+      TrialPlan p;
+      p.schema = o.schema;
+      p.task_set = achieved.task_set;
+      p.binding = achieved.binding;
+      p.policy = achieved.policy;
+      p.hyperparameters = achieved.hyperparameters;
+      for (const Atom& a : achieved.result.start.atoms())
+        if (names(a)) p.start.push_back(GroundLiteral{a.predicate, a.args, false, {}});
+      p.purpose = "replicate trial " + std::to_string(achieved.id) + " for " +
+                  ctx.domain.toString(needed, set);
+      spend(budget, ctx.run(std::vector<TrialPlan>(kTargetedTrials / 2, p)).size());
+      break;
+    }
+    return true;
+  }
+
   // Some schema should add `needed`.
   std::size_t seekAchiever(GroundingContext& ctx, std::uint32_t task_set, const GroundLiteral& needed,
                            std::size_t& budget) {
     const model::TaskSet& set = ctx.taskSet(task_set);
-    struct Option {
-      std::uint32_t schema;
-      Literal lifted;
-      std::vector<ObjectIndex> partial;
-    };
     std::vector<Option> options;
     for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
       const SchemaState& s = ctx.schemas[i];
@@ -226,6 +268,7 @@ class ContextualProposer : public ModelProposer {
       for (const LiftedTrial& t : ctx.lifted(o.schema))
         seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
       if (!seen) continue;
+      if (!enoughOfType(ctx, o, needed, set, budget)) return 0;  // more next cycle
       if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
     }
     // Then a verified action that consumes it, which may be a toggle (press_switch switches off
@@ -238,7 +281,15 @@ class ContextualProposer : public ModelProposer {
         if (std::size_t n = toggledBack(ctx, o.schema, o.lifted, o.partial, needed, set, budget))
           return n;
     }
-    // Then experiments: the first few candidate schemas from starts where the literal is false.
+    // Then experiments: the first few candidate schemas from starts where the literal is false,
+    // those tried for it in vain the fewest times first (the pie after the chicken leg would
+    // repeat the same experiments on the same schemas; the schemas after them get their turn).
+    auto inVain = [&](const Option& o) {
+      const std::vector<Literal>& v = ctx.schemas[o.schema].sought_in_vain;
+      return std::count_if(v.begin(), v.end(), [&](const Literal& l) { return sameLiteral(l, o.lifted); });
+    };
+    std::stable_sort(options.begin(), options.end(),
+                     [&](const Option& a, const Option& b) { return inVain(a) < inVain(b); });
     std::size_t proposed = 0, tried = 0;
     for (const Option& o : options) {
       if (budget < kTargetedTrials || ctx.stopRequested() || tried >= 2) break;
@@ -250,9 +301,12 @@ class ContextualProposer : public ModelProposer {
       if (const ActionModel* m = currentModel(ctx, o.schema))
         if (contains(m->pre, o.lifted) || contains(m->add, o.lifted)) continue;
       ++tried;
-      bool seen = false;
+      bool seen = false, cut_short = false;
       for (const std::vector<Literal>& holds : experimentStarts(ctx, o.schema, o.lifted)) {
-        if (budget < kTargetedTrials / 2 || ctx.stopRequested()) break;
+        if (budget < kTargetedTrials / 2 || ctx.stopRequested()) {
+          cut_short = true;
+          break;
+        }
         StartQuery q =
             startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
         q.partial = o.partial;
@@ -266,6 +320,8 @@ class ContextualProposer : public ModelProposer {
           seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
         if (seen) break;
       }
+      if (!seen && !cut_short) ctx.schemas[o.schema].sought_in_vain.push_back(o.lifted);
+      if (seen && !enoughOfType(ctx, o, needed, set, budget)) break;  // more next cycle
       if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
     }
     return proposed;
@@ -424,6 +480,17 @@ class ContextualProposer : public ModelProposer {
     return 0;
   }
 
+  // Whether the model without `pre` was tried already, or rejected in verification.
+  bool relaxationTried(const GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
+                       const Literal& pre) const {
+    const SchemaState& s = ctx.schemas[schema];
+    ActionModel relaxed = model;
+    erase(relaxed.pre, pre);
+    const std::string text = ctx.text(schema, relaxed);
+    return std::find(s.rejected.begin(), s.rejected.end(), text) != s.rejected.end() ||
+           std::find(s.relaxations.begin(), s.relaxations.end(), text) != s.relaxations.end();
+  }
+
   // Trials from starts where `pre` is false and the rest of the precondition holds. Consistent
   // enough: the precondition goes. Consistent only for some type of one parameter (placing on a
   // table that is not clear works, on a cup that is not does not): a copy of the action narrowed
@@ -436,13 +503,11 @@ class ContextualProposer : public ModelProposer {
     SchemaState& s = ctx.schemas[schema];
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) return 0;
+    if (relaxationTried(ctx, schema, *current, pre)) return 0;
     ActionModel relaxed = *current;
     erase(relaxed.pre, pre);
     std::string text = literalText(ctx.domain, s.schema.decl, pre);
     std::string relaxed_text = ctx.text(schema, relaxed);
-    if (std::find(s.rejected.begin(), s.rejected.end(), relaxed_text) != s.rejected.end() ||
-        std::find(s.relaxations.begin(), s.relaxations.end(), relaxed_text) != s.relaxations.end())
-      return 0;
     s.relaxations.push_back(relaxed_text);
     std::vector<Literal> holds = relaxed.pre;
     Literal opposite = pre;
@@ -473,13 +538,21 @@ class ContextualProposer : public ModelProposer {
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
              std::to_string(judged.size()) + " trials without it";
     if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
+    if (s.schema.specialized) return 0;  // a copy of a copy: the situations multiply
     if (std::optional<TypeSplit> split = splitType(ctx, schema, judged)) {
       const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
       const std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
       std::vector<Literal> relaxed_away = s.relaxed_away;
       relaxed_away.push_back(pre);
       std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
-      if (!copy) return 0;
+      if (!copy) {
+        // Split off for another precondition already (NavigateTo_fixture, without Clear(s2)):
+        // that copy is the one to try without this one too.
+        std::optional<std::uint32_t> existing = findSchema(ctx, name + "_" + type);
+        const ActionModel* theirs = existing ? currentModel(ctx, *existing) : nullptr;
+        if (!theirs || !contains(theirs->pre, pre)) return 0;
+        return relaxLifted(ctx, *existing, pre, budget);
+      }
       const std::uint32_t added = *copy;  // `s` dangles from here on
       ctx.schemas[added].relaxed_away = std::move(relaxed_away);
       ctx.refinements.push_back(
@@ -567,6 +640,12 @@ class ContextualProposer : public ModelProposer {
     return ctx.propose(added, m, why) ? 1 : 0;
   }
 
+  std::optional<std::uint32_t> findSchema(const GroundingContext& ctx, const std::string& name) const {
+    for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i)
+      if (ctx.schemas[i].schema.name(ctx.domain) == name) return i;
+    return std::nullopt;
+  }
+
   // A copy of the schema whose parameter takes only a narrower type (Place_place, PutInside_bin),
   // with the hyperparameter search where the original's is. Returns its index; references into
   // ctx.schemas stay valid, but the caller's view of the original must not be used for the copy.
@@ -618,9 +697,16 @@ class ContextualProposer : public ModelProposer {
           ok += j.verdict.consistent;
         }
         // The rate a model must reach to be verified, not every trial: in the physics one arrival
-        // timeout among the table's trials is noise, not evidence against the type.
+        // timeout among the table's trials is noise, not evidence against the type. And a
+        // contrast: fewer than half of the other types' trials consistent (a grasp without an
+        // empty hand, 3/4 from blocks and 2/4 from the table, is no type's situation).
+        const std::size_t others = judged.size() - of_type;
+        std::size_t others_ok = 0;
+        for (const JudgedTrial& j : judged)
+          others_ok += j.verdict.consistent ? 1 : 0;
+        others_ok -= ok;
         if (ok >= 2 && double(ok) >= ctx.options.min_success_rate * double(of_type) &&
-            (!best || ok > best->consistent))
+            2 * others_ok < others && (!best || ok > best->consistent))
           best = TypeSplit{p, t, ok, of_type};
       }
       if (best) return best;
@@ -690,26 +776,33 @@ class ContextualProposer : public ModelProposer {
   std::size_t relaxWhatIf(GroundingContext& ctx, const PlanCheck& check, std::size_t& budget) {
     if (budget < 2 * kTargetedTrials || !check.domain) return 0;
     std::optional<std::pair<std::uint32_t, Literal>> best;
-    std::size_t best_solved = check.solved;
+    std::size_t best_solved = check.solved, best_rank = 0;
     for (std::size_t k = 0; k < check.action_schema.size(); ++k) {
       const std::uint32_t schema = check.action_schema[k];
       const SchemaState& s = ctx.schemas[schema];
-      if (!s.schema.decl.pre.hole || s.schema.specialized) continue;
+      if (!s.schema.decl.pre.hole) continue;
       const ActionModel* current = currentModel(ctx, schema);
       if (!current) continue;
       for (const Literal& l : current->pre) {
-        if (contains(current->del, l)) continue;
+        if (relaxationTried(ctx, schema, *current, l)) continue;
         model::Domain what_if = *check.domain;
         std::vector<Literal>& pre = what_if.actions[k].pre.literals;
         erase(pre, l);
         std::size_t solved = tasksSolved(what_if);
-        if (solved > best_solved) {
+        // Of as many tasks, a literal the action does not consume first: a grasp needs the empty
+        // hand it fills, while a door need not find the oven on that opening switches off.
+        const std::size_t rank = 2 * solved + (contains(current->del, l) ? 0 : 1);
+        if (solved > check.solved && rank > best_rank) {
           best_solved = solved;
+          best_rank = rank;
           best = std::make_pair(schema, l);
         }
       }
     }
-    if (!best) return 0;
+    if (!best) {
+      ctx.trace("what-if: no precondition's removal plans more tasks");
+      return 0;
+    }
     ctx.trace("what-if: without " + literalText(ctx.domain, ctx.schemas[best->first].schema.decl, best->second) +
               " in " + ctx.schemas[best->first].schema.name(ctx.domain) + ", " +
               std::to_string(best_solved) + " tasks plan (now " + std::to_string(check.solved) + ")");

@@ -73,14 +73,21 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
       ++c.deleted;
       if (c.example.empty()) c.example = atomText(ctx.domain, set, a);
     }
-    // Opportunities: the pattern matched an atom at the start (whether or not it was deleted).
+    // Opportunities: the pattern matched an atom at the start (whether or not it was deleted)
+    // that the model does not speak of already (InReach(r, s2), which it deletes, is none for
+    // InReach(r, _)).
+    std::vector<Atom> declared =
+        groundClause(ctx.domain, set, model.del, j.record->binding, j.record->result.start);
+    for (const Atom& a : groundClause(ctx.domain, set, model.add, j.record->binding, j.record->result.start))
+      declared.push_back(a);
     for (auto& [key, c] : counts) {
       if (seen_here.count(key)) {
         ++c.opportunities;
         continue;
       }
       for (const Atom& a : j.record->result.start.atoms())
-        if (matches(c.pattern, a, j.record->binding, ctx.domain, set)) {
+        if (matches(c.pattern, a, j.record->binding, ctx.domain, set) &&
+            std::find(declared.begin(), declared.end(), a) == declared.end()) {
           ++c.opportunities;
           break;
         }
@@ -200,7 +207,7 @@ std::vector<ConditionalEffect> conditionalEffects(const GroundingContext& ctx, s
 }
 
 std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_t schema,
-                                      const Literal& effect) {
+                                      const Literal& effect, std::size_t min_added) {
   const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
   struct Outcome {
     const TrialRecord* record;
@@ -247,7 +254,7 @@ std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_
     }
     // The other types had a fair chance: an effect seen from a few starts of one type only
     // (Clear(s) after picks from an appliance that held nothing else) is no type's effect.
-    if (e.added < 2 || e.others < 4) continue;
+    if (e.added < min_added || e.others < 4) continue;
     if (!best || e.added * best->of_type > best->added * e.of_type) best = e;
   }
   if (best) {

@@ -59,8 +59,9 @@ struct TypedEffect {
   std::size_t added = 0, of_type = 0, others = 0;  // achieved / bound a `type` / bound another
   std::string evidence;
 };
+// `min_added` lowered to 1 asks whether one more achieving trial could make it one.
 std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_t schema,
-                                       const model::Literal& effect);
+                                       const model::Literal& effect, std::size_t min_added = 2);
 
 // Literals over the parameters that held at the start of every consistent trial and were false at
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start

@@ -234,6 +234,8 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       s.note = out.why;
       if (ctx.stopRequested()) break;
       if (s.refinements >= ctx.options.max_refinements) {
+        ctx.trace("refine " + s.schema.name(ctx.domain) + ": not again, its " +
+                  std::to_string(s.refinements) + " refinements are used up");
         s.candidate.reset();
         for (model::Literal& l : s.required_add) s.refused_add.push_back(l);
         s.required_add.clear();
@@ -299,6 +301,7 @@ GroundResult Ground(const model::Domain& domain, TrialRunner& runner, const Grou
     const std::size_t verified_before = ctx.candidates_verified;
     const std::size_t proposed_before = ctx.candidates_proposed;
     addPlannedStates(ctx);  // where the verified actions lead: starts for the others' trials
+    ctx.trace("cycle " + std::to_string(ctx.cycle));
     // ---- phase 1: propose until the candidates plan every task (or nothing new comes)
     std::optional<PlanCheck> contexts;
     if (options.use_planning_contexts && last) contexts = last;

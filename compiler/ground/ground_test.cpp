@@ -186,6 +186,35 @@ action Stack(r: arm, x: block, s: block) {
   CHECK(std::find(completed.begin(), completed.end(), "InReach(panda, a)") != completed.end());
 }
 
+std::string exampleText(const std::string& name) {
+  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_CASE("Cook Meal without action models grounds from its policy templates") {
+  // The largest task set from nothing but predicates, templates and tasks: putting food in an
+  // oven is put_inside where the container is an appliance and its door open (onto anything
+  // else it sets the food on top), the base carries what the hand holds, and the switch is
+  // learned both ways. Before the experiments took turns among the schemas, replicated a
+  // first success and the what-if questions skipped relaxations already tried, 0 of 30 seeds
+  // grounded.
+  auto d = checkText(exampleText("cook_meal_bare.btg"));
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    CAPTURE(seed);
+    GroundOptions options;
+    options.seed = seed;
+    GroundResult r = groundFake(*d, options);
+    CHECK(r.complete);
+    CHECK(r.consistent);
+    if (!r.complete) continue;
+    const std::string oven = text(r, action(r, *r.domain, "PutInside_appliance"));
+    CHECK(oven.find("IsOpen(c)") != std::string::npos);
+    CHECK(oven.find("In(x, c)") != std::string::npos);
+  }
+}
+
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {
   // Every holes, bare and defects variant of the seven task sets, in the symbolic world: the
   // engine must always end with a report, complete or not (a proposer once kept a reference

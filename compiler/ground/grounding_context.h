@@ -41,6 +41,9 @@ struct SchemaState {
   std::vector<std::string> rejected;     // texts of models whose verification failed
   std::vector<std::string> relaxations;  // relaxed models already tried
   std::vector<model::Literal> toggle_probed;  // consumed literals tried the other way round
+  // Literals its experiments tried to make true and no trial did, once per such round: the
+  // schemas tried less often go first.
+  std::vector<model::Literal> sought_in_vain;
   // Preconditions trials showed it does without (dropped, or split off with a narrower type):
   // not to be added back by narrowing to a situation (evidence_model.h).
   std::vector<model::Literal> relaxed_away;

@@ -24,8 +24,10 @@ struct Grounded {
   GroundResult result;
 
   const GroundedAction& action(const std::string& name) const {
+    // A derived schema's name (PutInside_appliance) is a symbol of the grounded domain only.
+    const model::Domain& names = result.domain ? *result.domain : *domain;
     for (const GroundedAction& a : result.actions)
-      if (a.schema.name(*domain) == name) return a;
+      if (a.schema.name(names) == name) return a;
     FAIL("no action " << name);
     return result.actions.front();
   }
@@ -614,6 +616,102 @@ action Press(r: arm, d: device) {
     CHECK(g.result.complete);
     CHECK(g.result.consistent);
   }
+}
+
+TEST_CASE("an effect achieved once for a narrower type is replicated, then learned for that type") {
+  // put_inside into an open oven puts the pie in, onto anything else sets it on top. A random
+  // start seldom has the oven open, and no literal over c: surface can say "open": the first
+  // trial that put the pie in is replicated (same objects, same atoms over them) until the
+  // effect is the oven type's, and that copy learns IsOpen(c).
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Grounded g = ground(R"(
+domain oven;
+import "std/household.btg";
+scene kitchen {
+  robot fetch: arm = urdf("robots/fetch.urdf") at (0.35, 0, 0);
+  fixture table: fixture = box(60cm, 60cm, 4cm) at (1.0, 0, 0.70) color brown;
+  fixture stool: fixture = box(40cm, 40cm, 4cm) at (1.0, 0.8, 0.45) color brown;
+  fixture oven: appliance = urdf("robots/fixtures/wall_oven.urdf") at (2.8, 0.5, 0.75);
+  object pie: movable = box(7cm, 7cm, 3cm) at (0.95, 0.15, 0.735) mass 0.25kg color yellow;
+  object soup: movable = cylinder(3.5cm, 10cm) at (0.95, 0, 0.77) mass 0.4kg color red;
+}
+tasks Bake in kitchen {
+  init: HandEmpty(fetch), InReach(fetch, table), InReach(fetch, oven), InReach(fetch, stool),
+        On(pie, table), On(soup, table), IsClosed(oven), IsSwitchedOff(oven);
+  task bake: goal In(pie, oven);
+}
+action Pick(r: arm, x: movable, s: fixture) {
+  pre: HandEmpty(r), On(x, s), InReach(r, s);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Open(r: arm, c: appliance) {
+  pre: HandEmpty(r), InReach(r, c), IsClosed(c);
+  add: IsOpen(c);
+  del: IsClosed(c);
+  policy: open_door;
+}
+action PutInside(r: arm, x: movable, c: surface) { pre: ?; add: ?; del: ?; policy: put_inside; }
+)", {}, seed);
+    INFO("seed " << seed << "\n" << g.refinements());
+    CHECK(g.result.complete);
+    CHECK(g.result.consistent);
+    const std::string oven = g.model("PutInside_appliance");
+    CHECK(oven.find("IsOpen(c)") != std::string::npos);
+    CHECK(oven.find("add: HandEmpty(r), In(x, c)") != std::string::npos);
+  }
+}
+
+TEST_CASE("a stale belief is counted over the starts where the model would keep one") {
+  // Drive deletes InReach(r, s2), the place it leaves, and navigate_to also makes false every
+  // other place the base reached. Starts that reached only s2 are no opportunity to see that:
+  // counting them would put the wildcard delete below its 60% bar (2 of 4).
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain rooms;
+import "std/household.btg";
+scene flat {
+  robot fetch: arm = urdf("robots/fetch.urdf") at (0.35, 0, 0);
+  fixture table: fixture = box(60cm, 60cm, 4cm) at (1.0, 0, 0.70);
+  fixture shelf: fixture = box(60cm, 30cm, 4cm) at (1.0, 1.5, 0.70);
+  fixture desk: fixture = box(60cm, 60cm, 4cm) at (-1.0, 0, 0.70);
+}
+tasks Tour in flat {
+  init: HandEmpty(fetch), InReach(fetch, table);
+  task shelf: goal InReach(fetch, shelf);
+}
+action Drive(r: arm, s: fixture, s2: fixture) {
+  pre: InReach(r, s2);
+  add: InReach(r, s);
+  del: InReach(r, s2);
+  policy: navigate_to;
+}
+)");
+  HandRun run(*domain);
+  GroundingContext& ctx = run.ctx;
+  const model::ObjectIndex fetch = run.object("fetch"), table = run.object("table"),
+                           shelf = run.object("shelf"), desk = run.object("desk");
+  const model::PolicyId policy = ctx.schemas[0].schema.decl.policies.front();
+  auto drive = [&](bool also_at_desk) {
+    TrialPlan p;
+    p.schema = 0;
+    p.binding = {fetch, shelf, table};
+    p.policy = policy;
+    p.start = {run.atom("HandEmpty", {fetch}), run.atom("InReach", {fetch, table})};
+    if (also_at_desk) p.start.push_back(run.atom("InReach", {fetch, desk}));
+    p.randomize_others = false;
+    p.purpose = "test";
+    return p;
+  };
+  std::vector<std::size_t> ids = ctx.run({drive(true), drive(true), drive(false), drive(false)});
+  REQUIRE(ids.size() == 4);
+  const ActionModel model = ctx.schemas[0].schema.given();
+  std::vector<StaleBelief> stale = staleBeliefs(ctx, 0, model, judgeTrials(ctx, 0, model, ids));
+  REQUIRE(stale.size() == 1);
+  CHECK(modelText(ctx.domain, ctx.schemas[0].schema.decl, ActionModel{{}, {}, {stale.front().pattern}})
+            .find("del: InReach(r, _)") != std::string::npos);
+  CHECK(stale.front().deleted == 2);
+  CHECK(stale.front().opportunities == 2);
 }
 
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
