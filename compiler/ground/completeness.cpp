@@ -60,12 +60,18 @@ plan::PlanOptions groundingPlanOptions() {
 
 }  // namespace
 
-std::size_t tasksSolved(const model::Domain& domain) {
-  const plan::PlanOptions options = groundingPlanOptions();
+std::size_t tasksSolved(const model::Domain& domain, const std::vector<FailedTask>* only) {
   std::size_t solved = 0;
-  for (std::uint32_t t = 0; t < domain.task_sets.size(); ++t)
+  for (std::uint32_t t = 0; t < domain.task_sets.size(); ++t) {
+    plan::PlanOptions options = groundingPlanOptions();
+    if (only) {
+      for (const FailedTask& f : *only)
+        if (f.task_set == t) options.tasks.push_back(f.task);
+      if (options.tasks.empty()) continue;
+    }
     for (const plan::TaskPlan& tp : plan::Plan(domain, t, options).tasks)
       solved += tp.outcome == plan::SearchOutcome::Solved;
+  }
   return solved;
 }
 

@@ -36,8 +36,10 @@ std::shared_ptr<model::Domain> buildDomain(const GroundingContext& ctx, ModelSet
                                            std::vector<std::uint32_t>* action_schema = nullptr);
 
 PlanCheck planAll(const GroundingContext& ctx, ModelSet set);
-// How many tasks of all task sets plan under `domain` (for what-if questions on its models).
-std::size_t tasksSolved(const model::Domain& domain);
+// How many tasks of all task sets plan under `domain` (for what-if questions on its models);
+// with `only`, how many of those tasks (the failed ones: a what-if that drops a precondition
+// cannot make a planned task fail, and proving a failure is the expensive search).
+std::size_t tasksSolved(const model::Domain& domain, const std::vector<FailedTask>* only = nullptr);
 
 // What a planning context says is missing, in a sentence or a few ("no action adds On(a, b);
 // Stack(panda, a, b) would, but needs Clear(b)").

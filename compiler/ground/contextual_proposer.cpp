@@ -15,6 +15,7 @@
 // parameter to a derived schema (extension.h) and narrows a model to the situation most
 // successes share when the refiner finds nothing (see docs/grounding.md, Phase 3).
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "compiler/ground/completeness.h"
@@ -51,6 +52,7 @@ class ContextualProposer : public ModelProposer {
   std::string name() const override { return "contextual"; }
 
   std::size_t propose(GroundingContext& ctx, const PlanCheck* check) override {
+    what_if_solved_.clear();  // answers for this round's contexts only
     std::size_t proposed = 0;
     for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i)
       proposed += proposeFromEvidence(ctx, i, check == nullptr);
@@ -538,11 +540,12 @@ class ContextualProposer : public ModelProposer {
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
              std::to_string(judged.size()) + " trials without it";
     if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
-    if (s.schema.specialized) return 0;  // a copy of a copy: the situations multiply
+    const SchemaState& here = ctx.schemas[schema];  // a variant may have been added: `s` may dangle
+    if (here.schema.specialized) return 0;  // a copy of a copy: the situations multiply
     if (std::optional<TypeSplit> split = splitType(ctx, schema, judged)) {
       const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
-      const std::string param = ctx.domain.nameOf(s.schema.decl.params[split->param].name);
-      std::vector<Literal> relaxed_away = s.relaxed_away;
+      const std::string param = ctx.domain.nameOf(here.schema.decl.params[split->param].name);
+      std::vector<Literal> relaxed_away = here.relaxed_away;
       relaxed_away.push_back(pre);
       std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
       if (!copy) {
@@ -785,10 +788,15 @@ class ContextualProposer : public ModelProposer {
       if (!current) continue;
       for (const Literal& l : current->pre) {
         if (relaxationTried(ctx, schema, *current, l)) continue;
-        model::Domain what_if = *check.domain;
-        std::vector<Literal>& pre = what_if.actions[k].pre.literals;
-        erase(pre, l);
-        std::size_t solved = tasksSolved(what_if);
+        // Asked once per round: every failed task of the round asks the same question.
+        const std::string question = std::to_string(k) + " " + literalText(ctx.domain, s.schema.decl, l);
+        auto known = what_if_solved_.find(question);
+        if (known == what_if_solved_.end()) {
+          model::Domain what_if = *check.domain;
+          erase(what_if.actions[k].pre.literals, l);
+          known = what_if_solved_.emplace(question, check.solved + tasksSolved(what_if, &check.failed)).first;
+        }
+        const std::size_t solved = known->second;
         // Of as many tasks, a literal the action does not consume first: a grasp needs the empty
         // hand it fills, while a door need not find the oven on that opening switches off.
         const std::size_t rank = 2 * solved + (contains(current->del, l) ? 0 : 1);
@@ -808,6 +816,10 @@ class ContextualProposer : public ModelProposer {
               std::to_string(best_solved) + " tasks plan (now " + std::to_string(check.solved) + ")");
     return relaxLifted(ctx, best->first, best->second, budget);
   }
+
+  // What-if answers of the current round: tasks that plan with action k (of the round's planning
+  // domain) without the precondition named.
+  std::map<std::string, std::size_t> what_if_solved_;
 };
 
 }  // namespace

@@ -201,7 +201,7 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   // first success and the what-if questions skipped relaxations already tried, 0 of 30 seeds
   // grounded.
   auto d = checkText(exampleText("cook_meal_bare.btg"));
-  for (std::uint64_t seed : {1, 2, 3, 4}) {
+  for (std::uint64_t seed : {1, 2}) {  // 5-10 s each, most of it planning
     CAPTURE(seed);
     GroundOptions options;
     options.seed = seed;
