@@ -234,6 +234,10 @@ class ContextualProposer : public ModelProposer {
       p.hyperparameters = achieved.hyperparameters;
       for (const Atom& a : achieved.result.start.atoms())
         if (names(a)) p.start.push_back(GroundLiteral{a.predicate, a.args, false, {}});
+      // The others are random: the effect itself must stay false at the start.
+      const model::TaskSet& achieved_set = ctx.taskSet(achieved.task_set);
+      if (std::optional<Atom> effect = groundLiteral(o.lifted, t.binding, ctx.domain, achieved_set))
+        p.start.push_back(GroundLiteral{effect->predicate, effect->args, true, {}});
       p.purpose = "replicate trial " + std::to_string(achieved.id) + " for " +
                   ctx.domain.toString(needed, set);
       spend(budget, ctx.run(std::vector<TrialPlan>(kTargetedTrials / 2, p)).size());
