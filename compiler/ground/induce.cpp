@@ -332,8 +332,27 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   out.contradicting = best->bad.size();
   out.unbound_deletes = best->learned.unbound_deletes;
   // An extra parameter: a change on exactly one unbound object, the same in every focus trial.
+  // Not one that widens a delete the model has (Holding(_, x) beside Holding(r, x): a put that
+  // also frees x from a second holder): that object plays the bound one's part, and a parameter
+  // for it would split the action into "with a second holder" and "without". It stays a stale
+  // delete.
+  auto widensDelete = [&](const Pattern& p) {
+    for (const Literal& d : out.model->del) {
+      if (d.predicate != p.predicate || d.negated != p.negated || d.args.size() != p.args.size())
+        continue;
+      bool widens = true;
+      for (std::size_t i = 0; i < p.args.size() && widens; ++i)
+        widens = p.args[i].kind == Term::Kind::Wildcard
+                     ? d.args[i].kind == Term::Kind::Param
+                     : p.args[i].kind == d.args[i].kind && p.args[i].param == d.args[i].param &&
+                           p.args[i].constant == d.args[i].constant;
+      if (widens) return true;
+    }
+    return false;
+  };
   for (const Pattern& p : best->learned.unbound_deletes)
-    if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, false};
+    if (singleWildcard(p) && !widensDelete(p) && !out.extension)
+      out.extension = Induction::Extension{p, false};
   for (const Pattern& p : best->learned.unbound_adds)
     if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, true};
   return out;

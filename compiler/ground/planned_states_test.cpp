@@ -72,7 +72,7 @@ TEST_CASE_FIXTURE(BlocksContext,
 }
 
 TEST_CASE_FIXTURE(BlocksContext,
-                  "a policy that never ran through starts first where another action left its objects") {
+                  "a policy that never ran through starts where another action left its objects, and in the init") {
   const model::TaskSet& set = ctx.taskSet(0);
   auto object = [&](const char* name) { return *set.findObject(d->symbols.find(name)); };
   const Atom holding_a{*d->findPredicate("Holding"), {object("panda"), object("a")}};
@@ -98,6 +98,22 @@ TEST_CASE_FIXTURE(BlocksContext,
   CHECK(created.front().origin == "end of trial 3");
   const std::vector<model::ObjectIndex>& b = created.front().binding;
   CHECK(std::find(b.begin(), b.end(), object("a")) != b.end());  // it names what the hand holds
+
+  // Every other pick is the tasks' own state, however many situations others created: a
+  // two-arm lift that never ran through needs both hands empty, which no other trial made.
+  for (const char* x : {"b", "c"}) {
+    State after = ctx.pool.front().state;
+    const Atom holding{holding_a.predicate, {object("panda"), object(x)}};
+    after.erase(Atom{*d->findPredicate("HandEmpty"), {object("panda")}});
+    after.erase(Atom{*d->findPredicate("On"), {object(x), object("table")}});
+    after.insert(holding);
+    REQUIRE(ctx.addPool(0, after, std::string("end of a pick of ") + x, true, {holding}));
+  }
+  q.count = 2;
+  const std::vector<Start> both = chooseStarts(ctx, q, rng);
+  REQUIRE(both.size() == 2);
+  CHECK(both[0].origin != "init");
+  CHECK(both[1].origin == "init");
 }
 
 TEST_CASE_FIXTURE(BlocksContext,

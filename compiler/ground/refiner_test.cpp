@@ -714,6 +714,59 @@ action Drive(r: arm, s: fixture, s2: fixture) {
   CHECK(stale.front().opportunities == 2);
 }
 
+TEST_CASE("a second holder a place frees stays a stale delete, not a parameter") {
+  // place_on by r, from starts where both arms hold x, frees x from both. Holding(_, x) widens
+  // the Holding(r, x) the model deletes: a parameter for the second arm would make the action a
+  // two-arm place that needs both hands on x, and the typed copies inherit that arm.
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain pair;
+import "std/manipulation.btg";
+scene bench {
+  robot left: arm = urdf("robots/panda.urdf") at (0, 0.3, 0);
+  robot right: arm = urdf("robots/panda.urdf") at (0, -0.3, 0);
+  fixture table: place = box(50cm, 80cm, 4cm) at (0.4, 0, -0.02);
+  object cube: block = box(4cm, 4cm, 4cm) at (0.4, 0, 0.02) mass 0.1kg;
+}
+tasks Set in bench {
+  init: HandEmpty(left), HandEmpty(right), On(cube, table), Clear(cube), Clear(table),
+        InReach(left, table), InReach(right, table);
+  task put: goal On(cube, table);
+}
+)");
+  HandRun run(*domain);
+  GroundingContext& ctx = run.ctx;
+  std::optional<std::uint32_t> place;
+  for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i)
+    if (ctx.schemas[i].schema.name(ctx.domain) == "PlaceOn") place = i;
+  REQUIRE(place);
+  const model::ObjectIndex left = run.object("left"), right = run.object("right"),
+                           cube = run.object("cube"), table = run.object("table");
+  TrialPlan p;
+  p.schema = *place;
+  p.binding = {left, cube, table};
+  p.policy = ctx.schemas[*place].schema.decl.policies.front();
+  p.start = {run.atom("Holding", {left, cube}), run.atom("Holding", {right, cube}),
+             run.atom("Clear", {table}), run.atom("Clear", {cube}),
+             run.atom("InReach", {left, table}), run.atom("InReach", {right, table}),
+             run.atom("InReach", {left, cube}), run.atom("InReach", {right, cube})};
+  p.randomize_others = false;
+  p.purpose = "test";
+  for (std::size_t id : ctx.run({p, p, p})) {
+    const TrialResult& r = ctx.log[id].result;
+    REQUIRE_MESSAGE(r.realized, (r.problems.empty() ? "" : r.problems.front()));
+    REQUIRE_MESSAGE(r.policy_succeeded, r.failure_reason);
+  }
+  std::string why;
+  std::optional<ActionModel> m = inducedModel(ctx, *place, {}, &why);
+  REQUIRE_MESSAGE(m, why);
+  const model::ActionSchema& decl = ctx.schemas[*place].schema.decl;
+  const std::string text = modelText(ctx.domain, decl, *m);
+  INFO(text);
+  CHECK(decl.params.size() == 3);
+  CHECK(text.find("Holding(_, x)") != std::string::npos);
+  CHECK(text.find("add: On(x, s)") != std::string::npos);
+}
+
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
   std::string blocks = testing::blocksWith("");
   std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks
