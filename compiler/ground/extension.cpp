@@ -97,8 +97,9 @@ std::optional<ParameterExtension> separatingExtension(const GroundingContext& ct
   for (model::PredicateId p = 0; p < ctx.domain.predicates.size(); ++p) {
     if (p >= ctx.vocabulary.size() || !ctx.vocabulary[p]) continue;
     for (const Literal& pattern : literalsOf(ctx.domain, p, types, std::nullopt, true)) {
-      // The pattern names an object in most consistent trials (a trial's start may relate it
-      // only by atoms of a kind the author never speaks of: a cup stacked on a carton).
+      // The pattern names an object in most consistent trials, more than half (a trial's start
+      // may relate it only by atoms of a kind the author never speaks of: a cup stacked on a
+      // carton, the bin on a lego in 4 of Storage's 11).
       std::vector<const TrialRecord*> named;
       std::vector<ObjectIndex> good_objects;
       for (const TrialRecord* r : good)
@@ -106,7 +107,7 @@ std::optional<ParameterExtension> separatingExtension(const GroundingContext& ct
           named.push_back(r);
           good_objects.push_back(*o);
         }
-      if (named.size() < 2 || 3 * named.size() < 2 * good.size()) continue;
+      if (named.size() < 2 || 2 * named.size() <= good.size()) continue;
       // The new parameter's type: the pattern's predicate parameter at the `_`.
       std::vector<model::TypeId> extended = types;
       for (std::size_t i = 0; i < pattern.args.size(); ++i)
