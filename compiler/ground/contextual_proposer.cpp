@@ -15,6 +15,7 @@
 // parameter to a derived schema (extension.h) and narrows a model to the situation most
 // successes share when the refiner finds nothing (see docs/grounding.md, Phase 3).
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -61,6 +62,12 @@ class ContextualProposer : public ModelProposer {
       for (const FailedTask& f : check->failed) {
         if (ctx.stopRequested()) break;
         proposed += useContext(ctx, *check, f, budget);
+      }
+      // Nothing in the round, which would end the loop: the what-if answers after the best,
+      // with a budget of their own.
+      if (proposed == 0 && !ctx.stopRequested()) {
+        std::size_t last_resort = kContextBudget;
+        proposed += relaxWhatIf(ctx, *check, last_resort, std::numeric_limits<std::size_t>::max());
       }
     }
     return proposed;
@@ -770,7 +777,7 @@ class ContextualProposer : public ModelProposer {
         }
         if (proposed > 0 || budget < kTargetedTrials) break;
       }
-    if (proposed == 0) proposed += relaxWhatIf(ctx, check, budget);
+    if (proposed == 0) proposed += relaxWhatIf(ctx, check, budget, 1);
     if (proposed == 0) proposed += relaxDeadPreconditions(ctx, budget);
     return proposed;
   }
@@ -780,10 +787,15 @@ class ContextualProposer : public ModelProposer {
   // anywhere). Ask the planner instead: the precondition whose removal plans the most tasks more
   // is tried without, from starts where it is false. Preconditions an action consumes (del) and
   // literals the user wrote stay.
-  std::size_t relaxWhatIf(GroundingContext& ctx, const PlanCheck& check, std::size_t& budget) {
+  std::size_t relaxWhatIf(GroundingContext& ctx, const PlanCheck& check, std::size_t& budget,
+                          std::size_t attempts) {
     if (budget < 2 * kTargetedTrials || !check.domain) return 0;
-    std::optional<std::pair<std::uint32_t, Literal>> best;
-    std::size_t best_solved = check.solved, best_rank = 0;
+    struct Candidate {
+      std::uint32_t schema;
+      Literal literal;
+      std::size_t solved, rank;
+    };
+    std::vector<Candidate> candidates;
     for (std::size_t k = 0; k < check.action_schema.size(); ++k) {
       const std::uint32_t schema = check.action_schema[k];
       const SchemaState& s = ctx.schemas[schema];
@@ -804,21 +816,30 @@ class ContextualProposer : public ModelProposer {
         // Of as many tasks, a literal the action does not consume first: a grasp needs the empty
         // hand it fills, while a door need not find the oven on that opening switches off.
         const std::size_t rank = 2 * solved + (contains(current->del, l) ? 0 : 1);
-        if (solved > check.solved && rank > best_rank) {
-          best_solved = solved;
-          best_rank = rank;
-          best = std::make_pair(schema, l);
-        }
+        if (solved > check.solved) candidates.push_back({schema, l, solved, rank});
       }
     }
-    if (!best) {
-      ctx.trace("what-if: no precondition's removal plans more tasks");
-      return 0;
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.rank > b.rank; });
+    // The best answer may be a literal the action needs (a grasp without reach "plans" every
+    // task): its trials say so. A failed task's contexts try the best answer only, so that the
+    // others' contexts keep their budget; when the round proposed nothing, the next answers are
+    // tried while the budget lasts.
+    for (const Candidate& c : candidates) {
+      if (budget < kTargetedTrials || attempts == 0) return 0;
+      const model::ActionSchema& decl = ctx.schemas[c.schema].schema.decl;
+      const ActionModel* current = currentModel(ctx, c.schema);
+      if (!current || !contains(current->pre, c.literal) ||
+          relaxationTried(ctx, c.schema, *current, c.literal))
+        continue;  // changed by an earlier relaxation of this round
+      ctx.trace("what-if: without " + literalText(ctx.domain, decl, c.literal) + " in " +
+                ctx.schemas[c.schema].schema.name(ctx.domain) + ", " + std::to_string(c.solved) +
+                " tasks plan (now " + std::to_string(check.solved) + ")");
+      --attempts;
+      if (std::size_t n = relaxLifted(ctx, c.schema, c.literal, budget)) return n;
     }
-    ctx.trace("what-if: without " + literalText(ctx.domain, ctx.schemas[best->first].schema.decl, best->second) +
-              " in " + ctx.schemas[best->first].schema.name(ctx.domain) + ", " +
-              std::to_string(best_solved) + " tasks plan (now " + std::to_string(check.solved) + ")");
-    return relaxLifted(ctx, best->first, best->second, budget);
+    if (candidates.empty()) ctx.trace("what-if: no precondition's removal plans more tasks");
+    return 0;
   }
 
   // What-if answers of the current round: tasks that plan with action k (of the round's planning

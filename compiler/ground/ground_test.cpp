@@ -215,6 +215,42 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   }
 }
 
+TEST_CASE("Storage and Tidy Home without action models ground where one rule each decides") {
+  // Seeds whose grounding turned on one rule (under a second each):
+  struct Case {
+    const char* file;
+    std::uint64_t seed;
+    const char* rule;
+  };
+  const Case cases[] = {
+      // the bin's PutInside copy does not inherit a second arm from two-arm starts:
+      // Holding(_, x) beside Holding(r, x) is a stale delete, not a parameter
+      {"storage_bare.btg", 1, "a widened delete stays a delete"},
+      // DualLift never ran through from created situations; the tasks' states have both
+      // hands empty beside the bin
+      {"storage_bare.btg", 6, "never-ran probes alternate created and reachable starts"},
+      // On(c, _) names the bin's support in 7 of 11 consistent trials (the bin on a lego in
+      // the others): PutInside_bin gains s with On(c, s), InReach(r, s)
+      {"storage_bare.btg", 13, "an extension's pattern names an object in most trials"},
+      // grasping without reach "plans" every task and is needed; the next answer, carrying
+      // with a full hand, is not
+      {"tidy_home_bare.btg", 3, "the what-if tries its next answers when the round is empty"},
+      {"tidy_home_bare.btg", 14, "the what-if tries its next answers when the round is empty"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = c.file, rule = c.rule;
+    CAPTURE(file);
+    CAPTURE(c.seed);
+    CAPTURE(rule);
+    auto d = checkText(exampleText(c.file));
+    GroundOptions options;
+    options.seed = c.seed;
+    GroundResult r = groundFake(*d, options);
+    CHECK(r.complete);
+    CHECK(r.consistent);
+  }
+}
+
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {
   // Every holes, bare and defects variant of the seven task sets, in the symbolic world: the
   // engine must always end with a report, complete or not (a proposer once kept a reference
