@@ -611,7 +611,25 @@ class ContextualProposer : public ModelProposer {
     const std::string why =
         "induced from " + std::to_string(ind.focus.size()) + " trials started without " + text;
     ctx.trace("reinduce " + s.schema.name(ctx.domain) + " without " + text + ": " + ctx.text(schema, m));
-    if (!s.verified) return ctx.propose(schema, m, why) ? 1 : 0;
+    if (!s.verified) {
+      // A candidate still to be verified gives way only if the tasks lose nothing: the pour
+      // from a full jug that planning asked for is not replaced by the pour from a half-full
+      // one, which no task can start.
+      if (s.candidate) {
+        const std::size_t with_candidate = planAll(ctx, ModelSet::WithCandidates).solved;
+        std::optional<ActionModel> kept = ctx.schemas[schema].candidate;
+        ctx.schemas[schema].candidate = m;
+        const std::size_t with_new = planAll(ctx, ModelSet::WithCandidates).solved;
+        ctx.schemas[schema].candidate = std::move(kept);
+        if (with_new < with_candidate) {
+          ctx.trace("reinduce " + ctx.schemas[schema].schema.name(ctx.domain) +
+                    ": kept the candidate, " + std::to_string(with_candidate) + " tasks plan with it and " +
+                    std::to_string(with_new) + " with the model induced without " + text);
+          return 0;
+        }
+      }
+      return ctx.propose(schema, m, why) ? 1 : 0;
+    }
     if (s.schema.specialized) return 0;  // a variant of a variant: the situations multiply
     return proposeVariant(ctx, schema, m, why);
   }

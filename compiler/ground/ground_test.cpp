@@ -215,7 +215,7 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   }
 }
 
-TEST_CASE("Storage and Tidy Home without action models ground where one rule each decides") {
+TEST_CASE("Storage, Tidy Home and Pour without action models ground where one rule each decides") {
   // Seeds whose grounding turned on one rule (under a second each):
   struct Case {
     const char* file;
@@ -236,6 +236,11 @@ TEST_CASE("Storage and Tidy Home without action models ground where one rule eac
       // with a full hand, is not
       {"tidy_home_bare.btg", 3, "the what-if tries its next answers when the round is empty"},
       {"tidy_home_bare.btg", 14, "the what-if tries its next answers when the round is empty"},
+      // the pour from a full jug, proposed because planning needs a half-full cup, is not
+      // replaced before verification by the pour from a half-full one (induced from trials
+      // without IsFull(src)), from which no task can start
+      {"pour_bare.btg", 4, "a candidate gives way only to a model that plans as much"},
+      {"pour_bare.btg", 11, "a candidate gives way only to a model that plans as much"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;
