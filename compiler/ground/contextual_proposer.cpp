@@ -472,8 +472,10 @@ class ContextualProposer : public ModelProposer {
                                  ctx.cycle});
     }
     if (!m) return 0;
-    s.required_add = required;
+    // A model rejected before is not proposed: the literal is not required of the schema then,
+    // so that it is asked again once the evidence gives another model (a stale delete learned).
     if (!ctx.propose(schema, *m, "planning needs " + ctx.domain.toString(needed, set))) return 0;
+    ctx.schemas[schema].required_add = required;
     return 1;
   }
 
@@ -612,10 +614,11 @@ class ContextualProposer : public ModelProposer {
         "induced from " + std::to_string(ind.focus.size()) + " trials started without " + text;
     ctx.trace("reinduce " + s.schema.name(ctx.domain) + " without " + text + ": " + ctx.text(schema, m));
     if (!s.verified) {
-      // A candidate still to be verified gives way only if the tasks lose nothing: the pour
-      // from a full jug that planning asked for is not replaced by the pour from a half-full
-      // one, which no task can start.
-      if (s.candidate) {
+      // A candidate that planning asked for, still to be verified, gives way only if the tasks
+      // lose nothing: the pour from a full jug that a half-full cup needs is not replaced by
+      // the pour from a half-full one, which no task can start. (One read off the first trials
+      // gives way, and its other modes are found in turn.)
+      if (s.candidate && !s.required_add.empty()) {
         const std::size_t with_candidate = planAll(ctx, ModelSet::WithCandidates).solved;
         std::optional<ActionModel> kept = ctx.schemas[schema].candidate;
         ctx.schemas[schema].candidate = m;
@@ -625,24 +628,31 @@ class ContextualProposer : public ModelProposer {
           ctx.trace("reinduce " + ctx.schemas[schema].schema.name(ctx.domain) +
                     ": kept the candidate, " + std::to_string(with_candidate) + " tasks plan with it and " +
                     std::to_string(with_new) + " with the model induced without " + text);
-          return 0;
+          // Both may be true of the policy in different situations (filling a half-full cup
+          // after half-filling an empty one): the new model goes to a variant.
+          if (s.schema.specialized) return 0;
+          const ActionModel kept_model = *ctx.schemas[schema].candidate;
+          return proposeVariant(ctx, schema, m, why, kept_model, "candidate");
         }
       }
       return ctx.propose(schema, m, why) ? 1 : 0;
     }
     if (s.schema.specialized) return 0;  // a variant of a variant: the situations multiply
-    return proposeVariant(ctx, schema, m, why);
+    const ActionModel verified_model = s.verified->model;
+    return proposeVariant(ctx, schema, m, why, verified_model, "verified model");
   }
 
   // A copy of the schema for a model of another situation, named after the first precondition
   // literal that the schema's verified model does not have (PourInto_IsHalfFull).
+  // `verified` is the model the schema keeps (`kept_as` says which: its verified model, or the
+  // candidate still to be verified); taken by value, as adding the variant moves ctx.schemas.
   std::size_t proposeVariant(GroundingContext& ctx, std::uint32_t schema, const ActionModel& m,
-                             const std::string& why) {
+                             const std::string& why, const ActionModel verified,
+                             const std::string& kept_as) {
     const SchemaState& s = ctx.schemas[schema];
     const std::string name = s.schema.name(ctx.domain);
-    // The literal named: one the verified action makes true or false (the other way round of a
+    // The literal named: one the kept model makes true or false (the other way round of a
     // toggle is where the switch is off, not where the device is clear), then a positive one.
-    const ActionModel& verified = s.verified->model;
     auto rank = [&](const Literal& l) {
       Literal positive = l;
       positive.negated = false;
@@ -653,21 +663,31 @@ class ContextualProposer : public ModelProposer {
     for (const Literal& l : m.pre)
       if (!contains(verified.pre, l) && (!distinct || rank(l) > rank(*distinct))) distinct = l;
     if (!distinct) return 0;
-    const std::string variant_name =
-        name + "_" + (distinct->negated ? "not" : "") +
-        ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
-    for (const SchemaState& other : ctx.schemas)
-      if (other.schema.name(ctx.domain) == variant_name) return 0;
+    // Named after the literal's predicate, and its parameters too when another variant has that
+    // name (PourInto_IsHalfFull from a half-full source, PourInto_IsHalfFull_dst into a half-full
+    // cup).
+    auto taken = [&](const std::string& candidate) {
+      return std::any_of(ctx.schemas.begin(), ctx.schemas.end(), [&](const SchemaState& other) {
+        return other.schema.name(ctx.domain) == candidate;
+      });
+    };
+    std::string variant_name = name + "_" + (distinct->negated ? "not" : "") +
+                               ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
+    if (taken(variant_name))
+      for (const model::Term& t : distinct->args)
+        if (t.kind == model::Term::Kind::Param)
+          variant_name += "_" + ctx.domain.nameOf(s.schema.decl.params[t.param].name);
+    if (taken(variant_name)) return 0;
     Schema variant = s.schema;
     variant.decl.name = ctx.domain.symbols.intern(variant_name);
     variant.source = model::kNone;
     variant.specialized = true;
-    const std::string verified_text = ctx.text(schema, s.verified->model);
+    const std::string verified_text = ctx.text(schema, verified);
     const std::string text = literalText(ctx.domain, s.schema.decl, *distinct);
     std::uint32_t added = ctx.addSchema(std::move(variant));  // `s` dangles from here on
     ctx.sampler.inherit(schema, added);
     ctx.refinements.push_back({name, "added variant", variant_name + " (pre " + text + ")",
-                               why + "; " + name + " keeps its verified model (" + verified_text + ")",
+                               why + "; " + name + " keeps its " + kept_as + " (" + verified_text + ")",
                                ctx.cycle});
     return ctx.propose(added, m, why) ? 1 : 0;
   }

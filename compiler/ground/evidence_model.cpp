@@ -101,9 +101,15 @@ std::optional<ActionModel> inducedModel(GroundingContext& ctx, std::uint32_t sch
       continue;
     }
     ActionModel m = *ind.model;
-    if (s.schema.decl.del.hole)  // a change on an unbound object: a stale delete with `_`
+    if (s.schema.decl.del.hole) {  // a change on an unbound object: a stale delete with `_`
       for (const Pattern& p : ind.unbound_deletes)
         if (hasWildcard(p)) m.del.push_back(p);
+      // What refinement found the policy deletes holds of this model too: induced from the
+      // trials that placed x on top of s, Place learns `On(x, s)` again without the `Clear(s)`
+      // its first model was refined with, and would be that rejected model once more.
+      for (const Literal& d : s.stale_deletes)
+        if (!contains(m.del, d)) m.del.push_back(d);
+    }
     if (s.schema.decl.pre.hole) m = withoutImpliedPreconditions(ctx, schema, m);
     if (s.schema.decl.add.hole)  // safe learning promises only what held in every trial covered
       for (const ConditionalEffect& c : conditionalEffects(ctx, schema, m))

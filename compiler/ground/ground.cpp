@@ -247,7 +247,14 @@ void verifyCandidates(GroundingContext& ctx, ModelProposer& proposer, VerifiedCa
       for (const Refinement& c : r.changes)
         ctx.trace("refine " + c.action + ": " + c.kind + " " + c.change + " (" + c.evidence + ")");
       if (r.model && ctx.propose(i, *r.model, "refined")) {
-        for (Refinement& c : r.changes) ctx.refinements.push_back(std::move(c));
+        for (Refinement& c : r.changes) {
+          if (c.kind == "added stale delete")
+            for (const model::Literal& d : r.model->del)
+              if (literalText(ctx.domain, ctx.schemas[i].schema.decl, d) == c.change &&
+                  !contains(ctx.schemas[i].stale_deletes, d))
+                ctx.schemas[i].stale_deletes.push_back(d);
+          ctx.refinements.push_back(std::move(c));
+        }
         continue;
       }
       s.candidate.reset();

@@ -215,8 +215,8 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   }
 }
 
-TEST_CASE("Storage, Tidy Home and Pour without action models ground where one rule each decides") {
-  // Seeds whose grounding turned on one rule (under a second each):
+TEST_CASE("Storage, Tidy Home, Pour and Handover ground where one rule each decides") {
+  // Seeds whose grounding turned on one rule (under a second each), from absent models or holes:
   struct Case {
     const char* file;
     std::uint64_t seed;
@@ -238,9 +238,13 @@ TEST_CASE("Storage, Tidy Home and Pour without action models ground where one ru
       {"tidy_home_bare.btg", 14, "the what-if tries its next answers when the round is empty"},
       // the pour from a full jug, proposed because planning needs a half-full cup, is not
       // replaced before verification by the pour from a half-full one (induced from trials
-      // without IsFull(src)), from which no task can start
+      // without IsFull(src)), from which no task can start; that one becomes a variant
       {"pour_bare.btg", 4, "a candidate gives way only to a model that plans as much"},
-      {"pour_bare.btg", 11, "a candidate gives way only to a model that plans as much"},
+      // Place learned without On(x, s) (the trials that put x on what stood on s); asked for
+      // On(x, s), it induced the model rejected before for its stale Clear(s), and the request
+      // stuck: it is asked again, and the later model carries the stale delete
+      {"handover_holes.btg", 5, "stale deletes carry over; a rejected model leaves no request"},
+      {"handover_holes.btg", 19, "stale deletes carry over; a rejected model leaves no request"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;

@@ -47,6 +47,9 @@ struct SchemaState {
   // Preconditions trials showed it does without (dropped, or split off with a narrower type):
   // not to be added back by narrowing to a situation (evidence_model.h).
   std::vector<model::Literal> relaxed_away;
+  // Deletes refinement found the policy makes and a model kept believing (Clear(s) for a place):
+  // true of the policy, so every model induced for it later has them too.
+  std::vector<model::Literal> stale_deletes;
   std::size_t refinements = 0;
   std::vector<model::Literal> required_add;  // literals planning contexts asked it to add
   std::vector<model::Literal> refused_add;   // ... whose models no policy matched: not again
