@@ -189,12 +189,12 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       n += used[i].count(c.start.binding[i]) == 0;
     return n;
   };
-  // Created situations take every other pick from the pool: a two-arm lift that never ran
-  // through needs the starts where both hands are empty beside the bin, which the tasks' own
-  // states are and no other action's trial created.
-  std::size_t picks = 0;
+  // Created situations take every other pick from the pool, the first one included: a two-arm
+  // lift that never ran through needs the starts where both hands are empty beside the bin,
+  // which the tasks' own states are and no other action's trial created.
+  std::size_t pool_picks = 0;
   auto take = [&](std::vector<Candidate>& from, std::vector<bool>& done) -> std::optional<Start> {
-    const bool want_created = created_first && picks++ % 2 == 0;
+    const bool want_created = created_first && (&from != &from_pool || pool_picks++ % 2 == 0);
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i < from.size(); ++i) {
       if (done[i]) continue;
