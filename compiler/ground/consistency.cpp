@@ -72,6 +72,9 @@ TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schem
         v.interrupted.push_back(a);
   }
   v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty() && v.interrupted.empty();
+  for (const Atom& a : add) v.effected = v.effected || (seen(a) && !r.start.holds(a) && r.end.holds(a));
+  for (const Atom& a : del)
+    v.effected = v.effected || (seen(a) && !in(add, a) && r.start.holds(a) && !r.end.holds(a));
 
   for (const Atom& a : r.start.atoms())
     if (seen(a) && !r.end.holds(a) && !in(del, a)) v.undeclared_deletes.push_back(a);

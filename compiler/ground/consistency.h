@@ -16,6 +16,10 @@ namespace btgc::ground {
 struct TrialVerdict {
   bool applicable = false;  // the sensed start satisfies pre (observable literals)
   bool consistent = false;  // applicable, the policy ran through, and the end fits
+  // An effect of the model happened: an add atom false at the start held at the end, or a
+  // deleted atom that held was gone. A consistent trial where none did (a place with an empty
+  // hand, of an object that stood there already) shows nothing about what the action needs.
+  bool effected = false;
   std::vector<model::GroundLiteral> unmet;  // expected at the end and not so (negated: del)
   std::vector<Atom> undeclared_deletes;     // true at the start, false at the end, not in del
   std::vector<Atom> undeclared_adds;        // false at the start, true at the end, not in add

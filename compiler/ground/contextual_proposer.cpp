@@ -534,18 +534,31 @@ class ContextualProposer : public ModelProposer {
       if (t.kind == model::Term::Kind::Param) q.balance_types.push_back(t.param);
     spend(budget, probe(ctx, q, "relax " + text));
     std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
+    // A consistent trial where no effect happened says nothing either way (MoveTo to where the
+    // base already reaches, Place with an empty hand of an object already there): it is left
+    // out, or a place would learn to do without the object in its hand.
+    const bool has_effects = !relaxed.add.empty() || !relaxed.del.empty();
     std::vector<JudgedTrial> judged;
-    for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids))
-      if (j.verdict.applicable) judged.push_back(j);
-    std::size_t consistent = 0;
-    for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
+    std::size_t consistent = 0, unchanged = 0;
+    for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids)) {
+      if (!j.verdict.applicable) continue;
+      if (j.verdict.consistent && has_effects && !j.verdict.effected) {
+        ++unchanged;
+        continue;
+      }
+      consistent += j.verdict.consistent;
+      judged.push_back(j);
+    }
     const std::string name = s.schema.name(ctx.domain);
     if (judged.size() >= kMinRelaxEvidence &&
         double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
       ctx.refinements.push_back({name, "dropped precondition", text,
                                  name + " ended consistent in " + std::to_string(consistent) + "/" +
                                      std::to_string(judged.size()) + " trials started where " + text +
-                                     " did not hold",
+                                     " did not hold" +
+                                     (unchanged ? " (" + std::to_string(unchanged) +
+                                                      " more changed nothing)"
+                                                : ""),
                                  ctx.cycle});
       s.relaxed_away.push_back(pre);
       return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
@@ -616,15 +629,18 @@ class ContextualProposer : public ModelProposer {
     if (!s.verified) {
       // A candidate that planning asked for, still to be verified, gives way only if the tasks
       // lose nothing: the pour from a full jug that a half-full cup needs is not replaced by
-      // the pour from a half-full one, which no task can start. (One read off the first trials
+      // the pour from a half-full one, which no task can start, nor the put into an open oven
+      // by the put onto a closed one when that plans no more. (One read off the first trials
       // gives way, and its other modes are found in turn.)
       if (s.candidate && !s.required_add.empty()) {
+        const bool adds_required = std::all_of(s.required_add.begin(), s.required_add.end(),
+                                               [&](const Literal& l) { return contains(m.add, l); });
         const std::size_t with_candidate = planAll(ctx, ModelSet::WithCandidates).solved;
         std::optional<ActionModel> kept = ctx.schemas[schema].candidate;
         ctx.schemas[schema].candidate = m;
         const std::size_t with_new = planAll(ctx, ModelSet::WithCandidates).solved;
         ctx.schemas[schema].candidate = std::move(kept);
-        if (with_new < with_candidate) {
+        if (with_new < with_candidate || (with_new == with_candidate && !adds_required)) {
           ctx.trace("reinduce " + ctx.schemas[schema].schema.name(ctx.domain) +
                     ": kept the candidate, " + std::to_string(with_candidate) + " tasks plan with it and " +
                     std::to_string(with_new) + " with the model induced without " + text);

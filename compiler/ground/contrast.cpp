@@ -315,7 +315,7 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
         for (bool negated : {false, true}) {
           Literal cand = space.literals[l];
           cand.negated = negated;
-          if (contains(next.pre, cand)) continue;
+          if (contains(next.pre, cand) || requiresOwnEffect(next, cand)) continue;
           if (thin && (negated || !contains(next.del, cand))) continue;
           bool all_good = std::all_of(start_good.begin(), start_good.end(),
                                       [&](const std::vector<bool>& st) { return st[l] != negated; });

@@ -146,7 +146,8 @@ RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t sche
   std::pair<bool, std::size_t> best_score{false, 0};
   std::size_t best_kept = 0;
   for (std::size_t l = 0; l < s.space.literals.size(); ++l) {
-    if (contains(model.pre, s.space.literals[l]) || contains(s.relaxed_away, s.space.literals[l]))
+    if (contains(model.pre, s.space.literals[l]) || contains(s.relaxed_away, s.space.literals[l]) ||
+        requiresOwnEffect(model, s.space.literals[l]))
       continue;
     if (std::any_of(bad.begin(), bad.end(), [&](const std::vector<bool>& st) { return st[l]; }))
       continue;
@@ -190,8 +191,10 @@ RefinementProposal extendedInstead(GroundingContext& ctx, std::uint32_t schema,
   std::vector<Literal> conditions;  // what the new parameter must satisfy in pre
   std::string evidence;
   if (proposal.model) {
+    // Not a delete that widens one of the model's (a second holder freed): that stays a
+    // stale delete, as in induction.
     for (const Pattern& p : proposal.model->del)
-      if (wildcardCount(p) == 1 && !contains(model.del, p))
+      if (wildcardCount(p) == 1 && !contains(model.del, p) && !widensDelete(model.del, p))
         unbound = p;
     if (!unbound) return proposal;
     const std::string pattern = literalText(ctx.domain, derived.decl, *unbound);

@@ -215,7 +215,7 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   }
 }
 
-TEST_CASE("Storage, Tidy Home, Pour and Handover ground where one rule each decides") {
+TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rule each decides") {
   // Seeds whose grounding turned on one rule (under a second each), from absent models or holes:
   struct Case {
     const char* file;
@@ -245,6 +245,17 @@ TEST_CASE("Storage, Tidy Home, Pour and Handover ground where one rule each deci
       // stuck: it is asked again, and the later model carries the stale delete
       {"handover_holes.btg", 5, "stale deletes carry over; a rejected model leaves no request"},
       {"handover_holes.btg", 19, "stale deletes carry over; a rejected model leaves no request"},
+      // Place, asked to do without Holding(r, x), was consistent from empty hands next to an
+      // object already on s, and then required On(x, s), which it adds: neither a trial where
+      // no effect happened nor a precondition that is the model's own effect counts (either
+      // rule alone decides this seed)
+      {"pour_holes.btg", 7, "a trial that changed nothing is no evidence; no pre asks for an add"},
+      // Place rejected for the Clear(fridge) it deletes (2 of 2 trials, two settings): the
+      // refiner counted only the incumbent setting's trials (1) and found nothing to change
+      {"tidy_home_holes.btg", 22, "a stale belief is counted over every setting of the policy"},
+      // the put into an open oven, asked for In(x, c), gave way before verification to the put
+      // onto a closed one, which plans no more tasks and adds no In
+      {"cook_meal_holes.btg", 6, "a candidate gives way only to a model that adds what it was asked"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;

@@ -336,22 +336,8 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   // also frees x from a second holder): that object plays the bound one's part, and a parameter
   // for it would split the action into "with a second holder" and "without". It stays a stale
   // delete.
-  auto widensDelete = [&](const Pattern& p) {
-    for (const Literal& d : out.model->del) {
-      if (d.predicate != p.predicate || d.negated != p.negated || d.args.size() != p.args.size())
-        continue;
-      bool widens = true;
-      for (std::size_t i = 0; i < p.args.size() && widens; ++i)
-        widens = p.args[i].kind == Term::Kind::Wildcard
-                     ? d.args[i].kind == Term::Kind::Param
-                     : p.args[i].kind == d.args[i].kind && p.args[i].param == d.args[i].param &&
-                           p.args[i].constant == d.args[i].constant;
-      if (widens) return true;
-    }
-    return false;
-  };
   for (const Pattern& p : best->learned.unbound_deletes)
-    if (singleWildcard(p) && !widensDelete(p) && !out.extension)
+    if (singleWildcard(p) && !widensDelete(out.model->del, p) && !out.extension)
       out.extension = Induction::Extension{p, false};
   for (const Pattern& p : best->learned.unbound_adds)
     if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, true};

@@ -19,15 +19,20 @@ std::string fraction(std::size_t a, std::size_t b) {
 // missing precondition). When fewer than two of those are consistent, the failures under every
 // setting count too: then the contrast only accepts a literal that explains every failure
 // (contrast.h), and more failures only make that harder.
-std::vector<JudgedTrial> evidenceTrials(const GroundingContext& ctx, std::uint32_t schema,
-                                        const ActionModel& model,
-                                        const VerificationOutcome& outcome) {
+std::vector<JudgedTrial> policyTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                      const ActionModel& model, model::PolicyId policy) {
   std::vector<std::size_t> ids;
   for (std::size_t id : ctx.schemas[schema].trials) {
     const TrialRecord& r = ctx.log[id];
-    if (r.policy == outcome.policy && r.result.realized) ids.push_back(id);
+    if (r.policy == policy && r.result.realized) ids.push_back(id);
   }
-  std::vector<JudgedTrial> judged = judgeTrials(ctx, schema, model, ids);
+  return judgeTrials(ctx, schema, model, ids);
+}
+
+std::vector<JudgedTrial> evidenceTrials(const GroundingContext& ctx, std::uint32_t schema,
+                                        const ActionModel& model,
+                                        const VerificationOutcome& outcome) {
+  std::vector<JudgedTrial> judged = policyTrials(ctx, schema, model, outcome.policy);
   auto incumbent = [&](const JudgedTrial& j) {
     return outcome.hyperparameters.empty() || j.record->hyperparameters == outcome.hyperparameters;
   };
@@ -84,9 +89,12 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   }
 
   ActionModel next = model;
-  // ---- stale beliefs: declared after the fact, they never break a consistent trial
+  // ---- stale beliefs: declared after the fact, they never break a consistent trial. What a
+  // policy deletes does not hang on its setting: every consistent trial of it counts, as in
+  // the verification that rejected the model for one.
   if (!good.empty()) {
-    for (const StaleBelief& b : staleBeliefs(ctx, schema, model, judged)) {
+    for (const StaleBelief& b :
+         staleBeliefs(ctx, schema, model, policyTrials(ctx, schema, model, outcome.policy))) {
       next.del.push_back(b.pattern);
       change("added stale delete", literalText(ctx.domain, decl, b.pattern),
              lifted_head + " made " + b.example + " false in " + fraction(b.deleted, b.opportunities) +

@@ -41,6 +41,27 @@ bool contains(const std::vector<Literal>& list, const Literal& lit) {
   return std::any_of(list.begin(), list.end(), [&](const Literal& l) { return sameLiteral(l, lit); });
 }
 
+bool requiresOwnEffect(const ActionModel& model, const Literal& pre) {
+  Literal effect = pre;
+  effect.negated = false;
+  return contains(pre.negated ? model.del : model.add, effect);
+}
+
+bool widensDelete(const std::vector<Literal>& del, const Literal& p) {
+  for (const Literal& d : del) {
+    if (d.predicate != p.predicate || d.negated != p.negated || d.args.size() != p.args.size())
+      continue;
+    bool widens = true;
+    for (std::size_t i = 0; i < p.args.size() && widens; ++i)
+      widens = p.args[i].kind == Term::Kind::Wildcard
+                   ? d.args[i].kind == Term::Kind::Param
+                   : p.args[i].kind == d.args[i].kind && p.args[i].param == d.args[i].param &&
+                         p.args[i].constant == d.args[i].constant;
+    if (widens) return true;
+  }
+  return false;
+}
+
 void erase(std::vector<Literal>& list, const Literal& lit) {
   list.erase(std::remove_if(list.begin(), list.end(),
                             [&](const Literal& l) { return sameLiteral(l, lit); }),

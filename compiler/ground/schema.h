@@ -31,6 +31,13 @@ void erase(std::vector<model::Literal>& list, const model::Literal& lit);  // ev
 // How many of the literal's arguments are `_` (a pattern over an object the action does not bind).
 std::size_t wildcardCount(const model::Literal& lit);
 inline bool hasWildcard(const model::Literal& lit) { return wildcardCount(lit) > 0; }
+// Whether `pre` as a precondition would ask for the model's own effect: a literal it adds, or
+// the absence of one it deletes. The effect would then promise nothing (a place that needs the
+// object already where it puts it achieves no On for a plan), so no refinement adds it.
+bool requiresOwnEffect(const ActionModel& model, const model::Literal& pre);
+// Whether the pattern is a delete of `del` with `_` where that one names a parameter
+// (Holding(_, x) beside Holding(r, x)): the unbound object plays the bound one's part.
+bool widensDelete(const std::vector<model::Literal>& del, const model::Literal& pattern);
 // Sorts each clause, drops duplicates and spans, and removes deletes that are also added.
 void canonicalize(ActionModel& model);
 
