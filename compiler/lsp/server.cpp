@@ -29,6 +29,10 @@ int RunServer(std::istream& in, std::ostream& out, const ServerOptions& options)
   std::deque<std::string>& queue = inbox->queue;
   bool& end_of_input = inbox->end_of_input;
 
+  // std::cin is tied to std::cout: every read would flush `out` from the reader thread while
+  // the main thread writes to it, a data race on the stream buffer that can garble or drop a
+  // message (a publishDiagnostics lost under load). Only the main thread touches `out`.
+  in.tie(nullptr);
   std::thread reader([inbox, &in] {
     while (std::optional<std::string> message = readMessage(in)) {
       std::lock_guard<std::mutex> lock(inbox->mutex);
