@@ -27,6 +27,34 @@ std::vector<Atom> groundClause(const model::Domain& domain, const model::TaskSet
   return out;
 }
 
+namespace {
+
+double firstTime(const std::vector<std::pair<Atom, double>>& times, const Atom& a) {
+  for (const auto& [atom, t] : times)
+    if (atom == a) return t;
+  return std::numeric_limits<double>::infinity();
+}
+
+// When the first add effect still to come held: the tree stops watching the preconditions then.
+double firstEffectTime(const std::vector<Atom>& add, const TrialRecord& record,
+                       const Relevance& relevant) {
+  double at = std::numeric_limits<double>::infinity();
+  for (const Atom& a : add)
+    if (relevant(record.task_set, a) && !record.result.start.holds(a))
+      at = std::min(at, firstTime(record.result.first_true, a));
+  return at;
+}
+
+}  // namespace
+
+bool brokenBeforeEffects(const model::Domain& domain, const ActionModel& model,
+                         const TrialRecord& record, const Atom& atom, const Relevance& relevant) {
+  if (record.result.first_false.empty()) return false;
+  const model::TaskSet& set = domain.task_sets.at(record.task_set);
+  const std::vector<Atom> add = groundClause(domain, set, model.add, record.binding, record.result.end);
+  return firstTime(record.result.first_false, atom) < firstEffectTime(add, record, relevant);
+}
+
 TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
                    const ActionModel& model, const TrialRecord& record, const Relevance& relevant) {
   const model::TaskSet& set = domain.task_sets.at(record.task_set);
@@ -57,19 +85,13 @@ TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schem
       v.unmet.push_back(toLiteral(a));
   for (const Atom& a : del)
     if (seen(a) && !in(add, a) && r.end.holds(a)) v.unmet.push_back(toLiteral(a, true));
+  // A precondition the model deletes counts too: the tree watches it all the same (an Open
+  // that needs IsClosed(c) is halted as the door leaves its frame, long before IsOpen(c)).
+  // One that goes with the effect (HandEmpty(r) with Holding(r, x)) reads false at that tick.
   if (!r.first_false.empty()) {
-    auto firstTime = [](const std::vector<std::pair<Atom, double>>& times, const Atom& a) {
-      for (const auto& [atom, t] : times)
-        if (atom == a) return t;
-      return std::numeric_limits<double>::infinity();
-    };
-    // The tree stops watching the preconditions when the first effect it waits for holds.
-    double effect_at = std::numeric_limits<double>::infinity();
-    for (const Atom& a : add)
-      if (seen(a) && !r.start.holds(a)) effect_at = std::min(effect_at, firstTime(r.first_true, a));
+    const double effect_at = firstEffectTime(add, record, relevant);
     for (const Atom& a : pre)
-      if (seen(a) && !in(del, a) && firstTime(r.first_false, a) < effect_at)
-        v.interrupted.push_back(a);
+      if (seen(a) && firstTime(r.first_false, a) < effect_at) v.interrupted.push_back(a);
   }
   v.consistent = v.applicable && r.policy_succeeded && v.unmet.empty() && v.interrupted.empty();
   for (const Atom& a : add) v.effected = v.effected || (seen(a) && !r.start.holds(a) && r.end.holds(a));

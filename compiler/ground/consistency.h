@@ -23,15 +23,22 @@ struct TrialVerdict {
   std::vector<model::GroundLiteral> unmet;  // expected at the end and not so (negated: del)
   std::vector<Atom> undeclared_deletes;     // true at the start, false at the end, not in del
   std::vector<Atom> undeclared_adds;        // false at the start, true at the end, not in add
-  // Preconditions (not deleted) the policy made false while it ran, before any of the effects
-  // still to come held: a reactive tree halts the action there (Put by pick_and_place, whose
-  // grasp empties no hand: HandEmpty(r) goes false mid-way). Such a trial is not consistent.
+  // Preconditions the policy made false while it ran, before any of the effects still to come
+  // held: a reactive tree halts the action there (Put by pick_and_place, whose grasp empties no
+  // hand: HandEmpty(r) goes false mid-way; Open with IsClosed(c), which it deletes as the door
+  // starts to move). Such a trial is not consistent.
   std::vector<Atom> interrupted;
 };
 
 // Atoms `relevant` rejects are not checked and not listed (the model does not speak of them).
 TrialVerdict judge(const model::Domain& domain, const model::ActionSchema& schema,
                    const ActionModel& model, const TrialRecord& record, const Relevance& relevant);
+
+// Whether the atom read false while the trial's policy ran, before the first of the model's add
+// effects still to come held: as a precondition, a reactive tree would halt the action for it.
+// Unwatched trials (the symbolic world) break none.
+bool brokenBeforeEffects(const model::Domain& domain, const ActionModel& model,
+                         const TrialRecord& record, const Atom& atom, const Relevance& relevant);
 
 // The ground instances of a model's clause under a binding (wildcard deletes expanded over the
 // atoms of `state` that match them).

@@ -519,6 +519,7 @@ class ContextualProposer : public ModelProposer {
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) return 0;
     if (relaxationTried(ctx, schema, *current, pre)) return 0;
+    const ActionModel unrelaxed = *current;
     ActionModel relaxed = *current;
     erase(relaxed.pre, pre);
     std::string text = literalText(ctx.domain, s.schema.decl, pre);
@@ -528,27 +529,15 @@ class ContextualProposer : public ModelProposer {
     Literal opposite = pre;
     opposite.negated = !opposite.negated;
     holds.push_back(opposite);
-    std::size_t before = s.trials.size();
     StartQuery q = startsWhere(schema, 2 * kTargetedTrials, holds);
     for (const model::Term& t : pre.args)
       if (t.kind == model::Term::Kind::Param) q.balance_types.push_back(t.param);
-    spend(budget, probe(ctx, q, "relax " + text));
-    std::vector<std::size_t> ids(s.trials.begin() + static_cast<std::ptrdiff_t>(before), s.trials.end());
-    // A consistent trial where no effect happened says nothing either way (MoveTo to where the
-    // base already reaches, Place with an empty hand of an object already there): it is left
-    // out, or a place would learn to do without the object in its hand.
-    const bool has_effects = !relaxed.add.empty() || !relaxed.del.empty();
+    std::vector<std::size_t> ids;
     std::vector<JudgedTrial> judged;
-    std::size_t consistent = 0, unchanged = 0;
-    for (JudgedTrial& j : judgeTrials(ctx, schema, relaxed, ids)) {
-      if (!j.verdict.applicable) continue;
-      if (j.verdict.consistent && has_effects && !j.verdict.effected) {
-        ++unchanged;
-        continue;
-      }
-      consistent += j.verdict.consistent;
-      judged.push_back(j);
-    }
+    std::size_t unchanged = 0;
+    spend(budget, probeRelaxation(ctx, q, relaxed, "relax " + text, ids, judged, unchanged));
+    std::size_t consistent = 0;
+    for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
     const std::string name = s.schema.name(ctx.domain);
     if (judged.size() >= kMinRelaxEvidence &&
         double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
@@ -560,19 +549,54 @@ class ContextualProposer : public ModelProposer {
                                                       " more changed nothing)"
                                                 : ""),
                                  ctx.cycle});
-      s.relaxed_away.push_back(pre);
+      addStaleDeletes(ctx, schema, name, unrelaxed, relaxed, judged, pre);
+      ctx.schemas[schema].relaxed_away.push_back(pre);
       return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
     }
     s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
              std::to_string(judged.size()) + " trials without it";
     if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
-    const SchemaState& here = ctx.schemas[schema];  // a variant may have been added: `s` may dangle
-    if (here.schema.specialized) return 0;  // a copy of a copy: the situations multiply
-    if (std::optional<TypeSplit> split = splitType(ctx, schema, judged)) {
+    // A variant may have been added: `s` may dangle.
+    if (ctx.schemas[schema].schema.specialized) return 0;  // a copy of a copy: the situations multiply
+    std::optional<TypeSplit> split = splitType(ctx, schema, judged, ctx.options.min_success_rate);
+    // Too few trials of a type that looks like the situation to tell, one of its failures a
+    // policy that failed after its effects held (tables 2/3, box tops 0/3, the table's failure
+    // a retreat that had to flip the arm once the box stood there): more trials of that type
+    // decide. A failure short of the effects is evidence, and decides as it is.
+    std::optional<TypeSplit> near = split ? std::nullopt : splitType(ctx, schema, judged, 0.5);
+    auto failedAfterEffects = [&](const TypeSplit& t) {
+      for (const JudgedTrial& j : judged)
+        if (!j.verdict.consistent && !j.record->result.policy_succeeded && j.verdict.unmet.empty() &&
+            j.verdict.interrupted.empty() && j.verdict.effected &&
+            ctx.domain.isSubtype(
+                ctx.taskSet(j.record->task_set).objects.at(j.record->binding[t.param]).type, t.type))
+          return true;
+      return false;
+    };
+    if (near && near->trials < 2 * kTargetedTrials && budget >= kTargetedTrials &&
+        failedAfterEffects(*near)) {
+      StartQuery more = q;
+      more.balance_types.clear();
+      more.param_types.push_back({near->param, near->type});
+      const std::string type = ctx.domain.nameOf(ctx.domain.types[near->type].name);
+      spend(budget, probeRelaxation(ctx, more, relaxed, "relax " + text + " (" + type + ")", ids,
+                                    judged, unchanged));
+      split = splitType(ctx, schema, judged, ctx.options.min_success_rate);
+      consistent = 0;
+      for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
+    }
+    if (split) {
+      const SchemaState& here = ctx.schemas[schema];
       const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
       const std::string param = ctx.domain.nameOf(here.schema.decl.params[split->param].name);
       std::vector<Literal> relaxed_away = here.relaxed_away;
       relaxed_away.push_back(pre);
+      std::vector<JudgedTrial> of_type;
+      for (const JudgedTrial& j : judged)
+        if (ctx.domain.isSubtype(
+                ctx.taskSet(j.record->task_set).objects.at(j.record->binding[split->param]).type,
+                split->type))
+          of_type.push_back(j);
       std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
       if (!copy) {
         // Split off for another precondition already (NavigateTo_fixture, without Clear(s2)):
@@ -591,9 +615,79 @@ class ContextualProposer : public ModelProposer {
                " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
                " trials overall",
            ctx.cycle});
+      addStaleDeletes(ctx, schema, name + "_" + type, unrelaxed, relaxed, of_type, pre);
       return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
     }
     return 0;
+  }
+
+  // Runs the query's trials of a relaxation and judges them against the relaxed model,
+  // appending their ids and the judged ones that count. A consistent trial where no effect
+  // happened says nothing either way (MoveTo to where the base already reaches, Place with an
+  // empty hand of an object already there): it is left out, or a place would learn to do
+  // without the object in its hand. Returns the trials run.
+  std::size_t probeRelaxation(GroundingContext& ctx, const StartQuery& q, const ActionModel& relaxed,
+                              const std::string& purpose, std::vector<std::size_t>& ids,
+                              std::vector<JudgedTrial>& judged, std::size_t& unchanged) {
+    const std::size_t before = ctx.schemas[q.schema].trials.size();
+    const std::size_t ran = probe(ctx, q, purpose);
+    const std::vector<std::size_t>& trials = ctx.schemas[q.schema].trials;
+    const std::vector<std::size_t> fresh(trials.begin() + static_cast<std::ptrdiff_t>(before), trials.end());
+    ids.insert(ids.end(), fresh.begin(), fresh.end());
+    const bool has_effects = !relaxed.add.empty() || !relaxed.del.empty();
+    for (JudgedTrial& j : judgeTrials(ctx, q.schema, relaxed, fresh)) {
+      if (!j.verdict.applicable) continue;
+      if (j.verdict.consistent && has_effects && !j.verdict.effected) {
+        ++unchanged;
+        continue;
+      }
+      judged.push_back(j);
+    }
+    return ran;
+  }
+
+  // What the relaxation's consistent trials made false that the relaxed model keeps believing
+  // it deletes: a grasp from a full hand drops what the hand held (Holding(r, _)). Only a
+  // belief the dropped precondition ruled out: one that no start where it held (judged by
+  // `unrelaxed`, among the schema's trials so far) could have had, over an object of the
+  // precondition. Others (a drive's reach of where it stood, for a drive relaxed of Clear(s2))
+  // are the verifier's and the refiner's, who see all the schema's evidence.
+  // `schema` ran the trials; `name` is the action that gets the deletes (it or its typed copy).
+  void addStaleDeletes(GroundingContext& ctx, std::uint32_t schema, const std::string& name,
+                       const ActionModel& unrelaxed, ActionModel& relaxed,
+                       const std::vector<JudgedTrial>& judged, const Literal& dropped_literal) {
+    const std::string dropped = literalText(ctx.domain, ctx.schemas[schema].schema.decl, dropped_literal);
+    const std::vector<JudgedTrial> before = judgeTrials(ctx, schema, unrelaxed, ctx.schemas[schema].trials);
+    auto protectedBy = [&](const Literal& pattern) {
+      for (const JudgedTrial& j : before) {
+        if (!j.verdict.applicable) continue;
+        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+        std::vector<Atom> declared = groundClause(ctx.domain, set, relaxed.del, j.record->binding,
+                                                  j.record->result.start);
+        for (const Atom& a : j.record->result.start.atoms())
+          if (matches(pattern, a, j.record->binding, ctx.domain, set) &&
+              std::find(declared.begin(), declared.end(), a) == declared.end())
+            return false;
+      }
+      return true;
+    };
+    auto sharesObject = [&](const Literal& pattern) {
+      for (const model::Term& t : pattern.args)
+        for (const model::Term& d : dropped_literal.args)
+          if (t.kind == model::Term::Kind::Param && d.kind == model::Term::Kind::Param && t.param == d.param)
+            return true;
+      return false;
+    };
+    for (const StaleBelief& b : staleBeliefs(ctx, schema, relaxed, judged)) {
+      if (!sharesObject(b.pattern) || !protectedBy(b.pattern)) continue;
+      relaxed.del.push_back(b.pattern);
+      ctx.refinements.push_back(
+          {name, "added stale delete", literalText(ctx.domain, ctx.schemas[schema].schema.decl, b.pattern),
+           name + " made " + b.example + " false in " + std::to_string(b.deleted) + "/" +
+               std::to_string(b.opportunities) + " consistent trials started without " + dropped +
+               ", where it held at the start",
+           ctx.cycle});
+    }
   }
 
   // A precondition no plan can reach, and the policy did something else from starts without it
@@ -742,8 +836,8 @@ class ContextualProposer : public ModelProposer {
     model::TypeId type = model::kNone;
     std::size_t consistent = 0, trials = 0;  // of the judged trials binding a `type` to `param`
   };
-  std::optional<TypeSplit> splitType(
-      const GroundingContext& ctx, std::uint32_t schema, const std::vector<JudgedTrial>& judged) const {
+  std::optional<TypeSplit> splitType(const GroundingContext& ctx, std::uint32_t schema,
+                                     const std::vector<JudgedTrial>& judged, double rate) const {
     const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
     for (std::uint32_t p = 0; p < decl.params.size(); ++p) {
       const model::TypeId declared = decl.params[p].type.object_type;
@@ -773,7 +867,7 @@ class ContextualProposer : public ModelProposer {
         for (const JudgedTrial& j : judged)
           others_ok += j.verdict.consistent ? 1 : 0;
         others_ok -= ok;
-        if (ok >= 2 && double(ok) >= ctx.options.min_success_rate * double(of_type) &&
+        if (ok >= 2 && double(ok) >= rate * double(of_type) &&
             2 * others_ok < others && (!best || ok > best->consistent))
           best = TypeSplit{p, t, ok, of_type};
       }

@@ -267,6 +267,16 @@ std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_
   return best;
 }
 
+bool breaksWhileRunning(const GroundingContext& ctx, const ActionModel& model, const Literal& literal,
+                        const std::vector<const TrialRecord*>& trials) {
+  if (literal.negated) return false;  // a tree watches positive conditions (consistency.cpp)
+  for (const TrialRecord* r : trials) {
+    const std::optional<Atom> a = groundLiteral(literal, r->binding, ctx.domain, ctx.taskSet(r->task_set));
+    if (a && brokenBeforeEffects(ctx.domain, model, *r, *a, ctx.relevance())) return true;
+  }
+  return false;
+}
+
 std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
                                                        std::uint32_t schema,
                                                        const ActionModel& model,
@@ -300,6 +310,11 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     };
     for (const JudgedTrial* j : good) start_good.push_back(liftedStart(j));
     for (const JudgedTrial* j : bad) start_bad.push_back(liftedStart(j));
+    std::vector<const TrialRecord*> good_records;
+    for (const JudgedTrial* j : good) good_records.push_back(j->record);
+    auto brokenWhileRunning = [&](const Literal& cand) {
+      return breaksWhileRunning(ctx, next, cand, good_records);
+    };
     std::vector<bool> excluded(bad.size(), false);
     for (;;) {
       const auto left = static_cast<std::size_t>(std::count(excluded.begin(), excluded.end(), false));
@@ -315,7 +330,8 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
         for (bool negated : {false, true}) {
           Literal cand = space.literals[l];
           cand.negated = negated;
-          if (contains(next.pre, cand) || requiresOwnEffect(next, cand)) continue;
+          if (contains(next.pre, cand) || requiresOwnEffect(next, cand) || brokenWhileRunning(cand))
+            continue;
           if (thin && (negated || !contains(next.del, cand))) continue;
           bool all_good = std::all_of(start_good.begin(), start_good.end(),
                                       [&](const std::vector<bool>& st) { return st[l] != negated; });

@@ -63,6 +63,13 @@ struct TypedEffect {
 std::optional<TypedEffect> typedEffect(const GroundingContext& ctx, std::uint32_t schema,
                                        const model::Literal& effect, std::size_t min_added = 2);
 
+// Whether a reactive tree would halt the model's policy for `literal` as a precondition: in one
+// of the trials it read false before the model's first effect held (IsClosed(c) for an Open,
+// which the door leaves as it starts to move). No refinement adds such a literal; another
+// must separate the failures (not IsOpen(c)).
+bool breaksWhileRunning(const GroundingContext& ctx, const ActionModel& model,
+                        const model::Literal& literal, const std::vector<const TrialRecord*>& trials);
+
 // Literals over the parameters that held at the start of every consistent trial and were false at
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start
 // where pre holds. Each comes with its evidence ("Stack(r, x, s) ended consistent in 9/9 trials

@@ -134,10 +134,12 @@ RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t sche
   const SchemaState& s = ctx.schemas[schema];
   const model::ActionSchema& decl = s.schema.decl;
   std::vector<std::vector<bool>> good, bad;
+  std::vector<const TrialRecord*> good_records;
   for (const JudgedTrial& j : judgeTrials(ctx, schema, model, outcome.trials)) {
     if (!j.verdict.applicable) continue;
     (j.verdict.consistent ? good : bad)
         .push_back(lift(ctx.domain, decl, s.space, *j.record, ctx.relevance()).start);
+    if (j.verdict.consistent) good_records.push_back(j.record);
   }
   if (good.size() < 2 || bad.empty()) return proposal;
   // Of a kind the task sets' inits state first (they start there: a book on a table), then
@@ -147,7 +149,8 @@ RefinementProposal narrowedToSituation(GroundingContext& ctx, std::uint32_t sche
   std::size_t best_kept = 0;
   for (std::size_t l = 0; l < s.space.literals.size(); ++l) {
     if (contains(model.pre, s.space.literals[l]) || contains(s.relaxed_away, s.space.literals[l]) ||
-        requiresOwnEffect(model, s.space.literals[l]))
+        requiresOwnEffect(model, s.space.literals[l]) ||
+        breaksWhileRunning(ctx, model, s.space.literals[l], good_records))
       continue;
     if (std::any_of(bad.begin(), bad.end(), [&](const std::vector<bool>& st) { return st[l]; }))
       continue;

@@ -271,6 +271,67 @@ TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rul
   }
 }
 
+TEST_CASE("a precondition dropped where the policy made other beliefs false deletes them") {
+  // A grasp with a full hand opens it first and drops what it held, as in the Simbody world. A
+  // Pick that grounding relaxes to do without HandEmpty(r) must then delete Holding(r, _), or
+  // plans would have the hand hold two objects. Seeds where Pick ends without HandEmpty(r); on
+  // Cook Meal seed 12 only the relaxation's own evidence gives the delete (the refiner's on the
+  // others).
+  testing::TabletopRules rules;
+  rules.grasp_opens_first = true;
+  const std::pair<const char*, std::uint64_t> cases[] = {
+      {"cook_meal_holes.btg", 12}, {"cook_meal_holes.btg", 1}, {"handover_holes.btg", 15},
+      {"tidy_home_holes.btg", 24}, {"pour_holes.btg", 29}};
+  std::size_t relaxed = 0;
+  for (const auto& [file, seed] : cases) {
+    const std::string name = file;
+    CAPTURE(name);
+    CAPTURE(seed);
+    auto d = checkText(exampleText(file));
+    GroundOptions options;
+    options.seed = seed;
+    GroundResult r = groundFake(*d, options, rules);
+    for (const GroundedAction& a : r.actions) {
+      if (a.status != ActionStatus::Verified || a.schema.name(*r.domain).rfind("Pick", 0) != 0) continue;
+      const std::string model = text(r, a);
+      if (model.find("HandEmpty(r)") < model.find("add:")) continue;
+      ++relaxed;
+      INFO(model);
+      CHECK(model.find("Holding(r, _)", model.find("del:")) != std::string::npos);
+    }
+  }
+  CHECK(relaxed > 0);  // the seeds still exercise the rule
+}
+
+TEST_CASE("no grounded action needs a precondition its policy breaks before its effects hold") {
+  // Watched trials with doors that swing through ajar: an Open that required IsClosed(c) would
+  // be halted by the reactive tree as soon as the door moved (it was verified, and every plan
+  // through it failed at run time in Simbody).
+  testing::TabletopRules rules;
+  rules.doors_swing = true;
+  for (const char* file : {"tidy_home_holes.btg", "cook_meal_holes.btg"}) {
+    auto d = checkText(exampleText(file));
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const std::string name = file;
+      CAPTURE(name);
+      CAPTURE(seed);
+      GroundOptions options;
+      options.seed = seed;
+      GroundResult r = groundFake(*d, options, rules);
+      CHECK(r.complete);
+      for (const GroundedAction& a : r.actions) {
+        if (a.status != ActionStatus::Verified) continue;
+        const std::string model = text(r, a);
+        const std::string pre = model.substr(0, model.find("add:"));
+        INFO(a.schema.name(*r.domain) << ": " << model);
+        const std::string head = a.schema.name(*r.domain);
+        if (head.rfind("Open", 0) == 0) CHECK(pre.find(" IsClosed(") == std::string::npos);
+        if (head.rfind("Close", 0) == 0) CHECK(pre.find(" IsOpen(") == std::string::npos);
+      }
+    }
+  }
+}
+
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {
   // Every holes, bare and defects variant of the seven task sets, in the symbolic world: the
   // engine must always end with a report, complete or not (a proposer once kept a reference

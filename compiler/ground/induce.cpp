@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "compiler/ground/consistency.h"
+
 namespace btgc::ground {
 
 using model::Literal;
@@ -64,9 +66,9 @@ struct Learned {
   std::vector<Pattern> unbound_deletes, unbound_adds;
 };
 
-std::optional<Learned> learn(const Schema& schema, const LiteralSpace& space,
-                             const std::vector<LiftedTrial>& trials,
-                             const std::vector<std::size_t>& focus) {
+std::optional<Learned> learn(const model::Domain& domain, const Schema& schema,
+                             const LiteralSpace& space, const std::vector<LiftedTrial>& trials,
+                             const std::vector<std::size_t>& focus, const Relevance& relevant) {
   const std::size_t n = space.literals.size();
   Bits pre(n, true), end_all(n, true), end_none(n, true), made_true(n, false), made_false(n, false);
   std::vector<Pattern> unbound_del, unbound_add;
@@ -100,6 +102,26 @@ std::optional<Learned> learn(const Schema& schema, const LiteralSpace& space,
   if (!schema.decl.pre.hole) out.model.pre = given.pre;
   if (!schema.decl.add.hole) out.model.add = given.add;
   if (!schema.decl.del.hole) out.model.del = given.del;
+  // ... but not a delete the policy broke while it ran, before its add effects held (a door
+  // that leaves "open" half-way through a close, long before it reads closed): a reactive tree
+  // watching it would halt the action (consistency.h). The contrast finds what it needs instead.
+  if (schema.decl.pre.hole) {
+    const Relevance all = relevant ? relevant : Relevance([](std::uint32_t, const Atom&) { return true; });
+    std::vector<Literal> broken;
+    for (const Literal& l : out.model.pre) {
+      if (l.negated || !contains(out.model.del, l)) continue;
+      for (std::size_t f : focus) {
+        const TrialRecord& r = *trials[f].record;
+        const std::optional<Atom> a =
+            groundLiteral(l, trials[f].binding, domain, domain.task_sets.at(r.task_set));
+        if (a && brokenBeforeEffects(domain, out.model, r, *a, all)) {
+          broken.push_back(l);
+          break;
+        }
+      }
+    }
+    for (const Literal& l : broken) erase(out.model.pre, l);
+  }
   canonicalize(out.model);
   out.unbound_deletes = unbound_del;
   out.unbound_adds = unbound_add;
@@ -245,7 +267,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
 
   for (std::size_t seed = 0; seed < ordered.size(); ++seed) {
     std::vector<std::size_t> focus = ordered[seed];
-    std::optional<Learned> learned = learn(schema, space, trials, focus);
+    std::optional<Learned> learned = learn(domain, schema, space, trials, focus, options.relevant);
     if (!learned || (learned->model.add.empty() && learned->model.del.empty())) continue;
     if (!addsRequired(learned->model)) continue;
     // Merge other groups in while the add effects stay and nothing new contradicts.
@@ -253,7 +275,7 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
       if (other == seed) continue;
       std::vector<std::size_t> merged = focus;
       merged.insert(merged.end(), ordered[other].begin(), ordered[other].end());
-      std::optional<Learned> next = learn(schema, space, trials, merged);
+      std::optional<Learned> next = learn(domain, schema, space, trials, merged, options.relevant);
       if (!next || next->model.add.size() != learned->model.add.size() ||
           !addsRequired(next->model) || (extendable && extensions(*next) < extensions(*learned)))
         continue;

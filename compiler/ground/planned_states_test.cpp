@@ -133,6 +133,10 @@ TEST_CASE_FIXTURE(BlocksContext,
   CHECK(onTheTable(chooseStarts(ctx, q, rng)) <= 2);
   q.balance_types = {2};
   CHECK(onTheTable(chooseStarts(ctx, q, rng)) == 4);  // as many places as blocks
+  // More trials for one type (a relaxation that came close for it): every start binds a place.
+  q.balance_types.clear();
+  q.param_types = {{2, set.objects.at(table).type}};
+  CHECK(onTheTable(chooseStarts(ctx, q, rng)) == 8);
 }
 
 TEST_CASE_FIXTURE(BlocksContext,

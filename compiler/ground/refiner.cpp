@@ -122,12 +122,28 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   if (good.empty()) {
     std::size_t interrupted = 0;
     std::string example;
+    std::optional<Literal> broken;  // the lifted precondition of the first interruption
     for (const JudgedTrial* j : bad)
       if (!j->verdict.interrupted.empty()) {
         ++interrupted;
-        if (example.empty())
-          example = atomText(ctx.domain, ctx.taskSet(j->record->task_set), j->verdict.interrupted.front());
+        if (!example.empty()) continue;
+        const model::TaskSet& set = ctx.taskSet(j->record->task_set);
+        example = atomText(ctx.domain, set, j->verdict.interrupted.front());
+        for (const Literal& l : next.pre)
+          if (groundLiteral(l, j->record->binding, ctx.domain, set) == j->verdict.interrupted.front())
+            broken = l;
       }
+    // A precondition induced from the trials (a hole) goes instead: the contrast then looks
+    // for one the tree can keep watching (not IsOpen(c) for IsClosed(c)). A written one stays.
+    if (interrupted * 2 > bad.size() && broken && decl.pre.hole) {
+      erase(next.pre, *broken);
+      change("removed precondition", literalText(ctx.domain, decl, *broken),
+             "the policy made " + example + " false while it ran, before its effects held, in " +
+                 fraction(interrupted, bad.size()) +
+                 " trials: a reactive tree re-checks preconditions every tick and halts it there");
+      out.model = next;
+      return out;
+    }
     if (interrupted * 2 > bad.size()) {
       out.infeasible = true;
       out.why = "the policy made a precondition false while it ran, before its effects held, in " +

@@ -70,6 +70,9 @@ std::vector<Start> chooseStarts(const GroundingContext& ctx, const StartQuery& q
       bool fits = true;
       for (std::size_t i = 0; i < query.partial.size() && i < b.size(); ++i)
         fits = fits && (query.partial[i] == model::kNone || query.partial[i] == b[i]);
+      for (const auto& [param, type] : query.param_types)
+        fits = fits && param < b.size() &&
+               ctx.domain.isSubtype(ctx.taskSet(t).objects.at(b[param]).type, type);
       if (fits) out.push_back(std::move(b));
     }
     return out;

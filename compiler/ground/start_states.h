@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "compiler/ground/grounding_context.h"
@@ -38,6 +39,9 @@ struct StartQuery {
   // place) before anything else but the situations tried: for a relaxation, whose verdict may
   // hold for one type only (splitType in contextual_proposer.cpp needs trials of each).
   std::vector<std::uint32_t> balance_types;
+  // Parameters whose objects must be of a narrower type (the tables among a place's surfaces,
+  // when a relaxation held for them in too few trials to decide).
+  std::vector<std::pair<std::uint32_t, model::TypeId>> param_types;
 };
 
 struct Start {

@@ -639,6 +639,24 @@ std::optional<int> torsoJoint(const sim::World& world, sim::BodyIndex robot) {
   return std::nullopt;
 }
 
+void placeInHandCarried(sim::World& world, sim::BodyIndex robot, sim::BodyIndex x,
+                        const BaseMotionOptions& options) {
+  if (world.hasMobileBase(robot)) {
+    ArmRunContext context;
+    std::string error;
+    if (const Arm* arm = context.arm(world, robot, &error)) {
+      const Eigen::Isometry3d base = world.basePose(robot);
+      Eigen::Isometry3d carry = Eigen::Isometry3d::Identity();
+      carry.translation() = base * Eigen::Vector3d(options.carry_reach, 0, 0);
+      carry.translation().z() = (world.pose(x) * world.graspPoint(x)).z() + options.carry_lift;
+      carry.linear() = topDownOrientation(yawOf(base.linear()));
+      const IkResult ik = solveIk(arm->chain, arm->toBase(carry), world.q(robot));
+      if (ik.ok) world.setJointPositions(robot, ik.q);
+    }
+  }
+  world.placeInHand(robot, x);
+}
+
 std::unique_ptr<PrimitiveStep> makeMoveBase(sim::BodyIndex robot, const Eigen::Vector3d& point,
                                             double yaw, const BaseMotionOptions& options) {
   return std::make_unique<MoveBase>(robot, point, yaw, options);

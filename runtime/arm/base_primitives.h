@@ -85,6 +85,15 @@ std::optional<double> torsoHeightFor(const sim::World& world, sim::BodyIndex rob
 // mobile robot); nullopt when it has none.
 std::optional<int> torsoJoint(const sim::World& world, sim::BodyIndex robot);
 
+// Puts x into the robot's hand as a drive leaves it carried (a trial's set-up of Holding(r, x)):
+// the arm of a robot with a mobile base first takes the carry pose, its TCP carry_reach ahead
+// of the base's centre and carry_lift above x's grasp point where x lies, the hand down and
+// turned to the heading. An arm without a base, or one whose IK cannot take that pose, takes x
+// where its hand is. (A Fetch's arm at zero stretches straight out: the book it held there
+// stood in the cabinet it was to go into, and the first reach of the put was blocked.)
+void placeInHandCarried(sim::World& world, sim::BodyIndex robot, sim::BodyIndex x,
+                        const BaseMotionOptions& options = {});
+
 std::unique_ptr<PrimitiveStep> makeMoveBase(sim::BodyIndex robot, const Eigen::Vector3d& point,
                                             double yaw, const BaseMotionOptions& options = {});
 std::unique_ptr<PrimitiveStep> makeNavigate(sim::BodyIndex robot, sim::BodyIndex place,

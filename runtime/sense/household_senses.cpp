@@ -38,7 +38,12 @@ bool realizeDoorOpen(RealizeContext& ctx, const SenseArgs& a, bool value) {
   const auto fraction = openFraction(ctx.world(), a[0]);
   if (!fraction) return ctx.fail(ctx.world().name(a[0]) + " has no door or drawer to open");
   if ((*fraction >= kOpenFraction) == value) return true;
-  return realizeArticulation(ctx, a[0], value ? kRealizedOpen : 0.0, value ? "open" : "close");
+  double open = kRealizedOpen;
+  const auto joint = ctx.world().articulation(a[0]);
+  if (joint && joint->revolute && joint->upper > joint->lower)
+    open = std::clamp(kRealizedDoorOpenAngle / (joint->upper - joint->lower), kOpenFraction + 0.02,
+                      kRealizedOpen);
+  return realizeArticulation(ctx, a[0], value ? open : 0.0, value ? "open" : "close");
 }
 
 bool realizeDoorClosed(RealizeContext& ctx, const SenseArgs& a, bool value) {

@@ -14,6 +14,10 @@ inline constexpr double kOpenFraction = 0.5;     // open at or beyond half of it
 inline constexpr double kClosedFraction = 0.05;  // closed within 5 % of its range
 // Where realizers put a door or drawer: open, closed, and neither (ajar).
 inline constexpr double kRealizedOpen = 0.8, kRealizedAjar = 0.25;
+// A hinged door is set up open by a quarter turn, as the open_door policy leaves it (60° to
+// 110°), or by a little more than half its range where that is more: at 80 % of a wall
+// cabinet's 170° it stood at 136°, from which no close_door swing (at most 110°) shuts it.
+inline constexpr double kRealizedDoorOpenAngle = 1.5707963267948966;  // rad
 
 // An object is heated once it has spent this long inside a switched-on appliance.
 inline constexpr double kHeatedAfter = 5.0;  // s

@@ -133,5 +133,26 @@ TEST_CASE("realizers open, close, switch and put inside; the result is sensed ag
   CHECK(k("IsSwitchedOff(lamp)"));
 }
 
+TEST_CASE("a wide door is set up open by a quarter turn, from which the close policy shuts it") {
+  // The wall cabinet's door turns 170°: at 80 % of that (136°) no close_door swing (at most
+  // 110°) shut it, and Close never learned IsClosed(c).
+  Example home("tidy_home.btg");
+  PredicateSensor sensor(*home.domain, *home.set);
+  std::unique_ptr<sim::World> world = home.world();
+  const RealizeResult r = realizeState(
+      *world, sensor, {home.literal("IsOpen(cabinet)"), home.literal("InReach(fetch, cabinet)")});
+  for (const std::string& p : r.problems) MESSAGE(p);
+  REQUIRE(r.ok);
+  const auto door = world->articulation(home.body("cabinet"));
+  REQUIRE(door);
+  CHECK(door->position == doctest::Approx(M_PI / 2).epsilon(0.02));
+  const std::vector<ExecutionRecord> runs =
+      testing::runActions(home, *world, sensor, {"Close(fetch, cabinet)"});
+  REQUIRE(runs.size() == 1);
+  CHECK_MESSAGE(runs[0].status == bt::NodeStatus::Success, runs[0].reason);
+  const model::GroundLiteral closed = home.literal("IsClosed(cabinet)");
+  CHECK(sensor.holds(*world, closed.predicate, closed.args).value_or(false));
+}
+
 }  // namespace
 }  // namespace btgc::sense

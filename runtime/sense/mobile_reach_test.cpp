@@ -79,5 +79,29 @@ TEST_CASE("the in reach realizer puts a mobile base in front of the fixture, or 
   }
 }
 
+TEST_CASE("an object set up in the Fetch's hand is carried as a drive leaves it: the put starts from there") {
+  // At the arm's zero configuration the book stood in the wall cabinet, and PutIn's first reach
+  // was blocked; set up as carried, PutIn runs through.
+  Example home("tidy_home.btg");
+  PredicateSensor sensor(*home.domain, *home.set);
+  std::unique_ptr<sim::World> world = home.world();
+  const RealizeResult r = realizeState(
+      *world, sensor,
+      {home.literal("Holding(fetch, book)"), home.literal("InReach(fetch, cabinet)"),
+       home.literal("IsOpen(cabinet)")});
+  std::string problems;
+  for (const std::string& p : r.problems) problems += p + "; ";
+  REQUIRE_MESSAGE(r.ok, problems);
+  const Eigen::Isometry3d base = world->basePose(home.body("fetch"));
+  const Eigen::Vector3d hand = base.inverse() * world->tcpPose(home.body("fetch")).translation();
+  CHECK(hand.x() == doctest::Approx(0.45).epsilon(0.05));
+  CHECK(std::abs(hand.y()) < 0.02);
+  const std::vector<ExecutionRecord> runs =
+      testing::runActions(home, *world, sensor, {"PutIn(fetch, book, cabinet)"});
+  REQUIRE(runs.size() == 1);
+  CHECK_MESSAGE(runs[0].status == bt::NodeStatus::Success, runs[0].reason);
+  CHECK(holds(home, sensor, *world, "In(book, cabinet)"));
+}
+
 }  // namespace
 }  // namespace btgc::sense

@@ -68,7 +68,7 @@ bool realizeGrasped(RealizeContext& ctx, const SenseArgs& args, bool value) {
     if (std::optional<BodyIndex> other = w.heldObject(r)) {
       if (!movable(ctx, *other, "out of the hand") || !ctx.moveAway(*other, {})) return false;
     }
-    w.placeInHand(r, x);
+    arm::placeInHandCarried(w, r, x);
     ctx.pin(x);
     return true;
   }
@@ -86,7 +86,7 @@ bool realizeGripperEmpty(RealizeContext& ctx, const SenseArgs& args, bool value)
   if (value) return movable(ctx, *held, "out of the hand") && ctx.moveAway(*held, {});
   const std::optional<BodyIndex> spare = clearObject(ctx, r, r, /*movable_only=*/true);
   if (!spare) return ctx.fail("no free object can fill the hand of " + quoted(w, r));
-  w.placeInHand(r, *spare);
+  arm::placeInHandCarried(w, r, *spare);
   ctx.pin(*spare);
   return true;
 }

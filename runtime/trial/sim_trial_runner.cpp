@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "runtime/arm/base_primitives.h"
 #include "runtime/arm/dual_arm_primitives.h"
 #include "runtime/arm/policy_runner.h"
 #include "runtime/sense/realize.h"
@@ -190,7 +191,7 @@ class Arranger {
     }
     for (const auto& [x, holders] : a.hands) {
       if (holders.size() == 1) {
-        world_.placeInHand(holders.front(), x);
+        arm::placeInHandCarried(world_, holders.front(), x);
       } else if (!arm::setUpCarriedTogether(world_, holders, x, kCarriedTogetherLift, &problem)) {
         return false;
       }

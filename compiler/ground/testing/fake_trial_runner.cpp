@@ -23,6 +23,8 @@ TrialResult FakeTrialRunner::run(const TrialRequest& request) {
   result.end = std::move(outcome.end);
   result.policy_succeeded = outcome.succeeded;
   result.failure_reason = std::move(outcome.failure_reason);
+  result.first_false = std::move(outcome.first_false);
+  result.first_true = std::move(outcome.first_true);
   result.errors.push_back({"position_error_m", outcome.error});
   result.simulated_seconds = 1.0;
   return result;

@@ -18,6 +18,8 @@ struct FakeOutcome {
   bool succeeded = true;
   std::string failure_reason;
   double error = 0;  // reported as "position_error_m"
+  // When atoms first read false / true while the policy ran (a watched trial); empty: unwatched.
+  std::vector<std::pair<Atom, double>> first_false, first_true;
 };
 
 class FakeWorld {

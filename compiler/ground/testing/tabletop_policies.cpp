@@ -14,6 +14,7 @@ struct Run {
   const TabletopModel& m;
   Arrangement w;
   FakeOutcome out;
+  bool grasp_opens_first = false;
 
   bool fail(std::string why, double error = 0.05) {
     out.succeeded = false;
@@ -26,6 +27,7 @@ struct Run {
   bool grasp(ObjectIndex arm, ObjectIndex x) {
     if (!m.isArm(arm) || !m.isMovable(x)) return fail("close: nothing to grasp");
     if (!m.reaches(w, arm, x)) return outOfReach();
+    if (grasp_opens_first && !m.handEmpty(w, arm) && !m.holds(w, arm, x)) letGo(arm);
     Place& p = w.place[x];
     if (p.kind == Place::Kind::Held) {
       if (m.holds(w, arm, x)) return true;
@@ -40,6 +42,14 @@ struct Run {
       return fail("reach: the door is closed", 0.1);
     p = Place{Place::Kind::Held, kNone, {arm}};
     return true;
+  }
+  // Whatever `arm` holds alone falls to the floor; a second hand keeps what both hold.
+  void letGo(ObjectIndex arm) {
+    for (Place& p : w.place) {
+      if (p.kind != Place::Kind::Held) continue;
+      p.holders.erase(std::remove(p.holders.begin(), p.holders.end(), arm), p.holders.end());
+      if (p.holders.empty()) p = Place{};
+    }
   }
   // The object `arm` holds goes onto (or into) s, or onto whatever occupies s.
   bool place(ObjectIndex arm, ObjectIndex x, ObjectIndex s, bool inside) {
@@ -146,6 +156,7 @@ FakeOutcome TabletopWorld::execute(const TrialRequest& request, const State& sta
   std::optional<Arrangement> decoded = m.decode(start);
   Run run{m, decoded ? *decoded : m.empty(), {}};
   run.out.end = start;
+  run.grasp_opens_first = rules_.grasp_opens_first;
   const std::string& name = domain_.nameOf(domain_.policies.at(request.policy).name);
   const std::vector<ObjectIndex>& a = request.objects;
   auto arg = [&](std::size_t i) { return i < a.size() ? a[i] : kNone; };
@@ -188,6 +199,16 @@ FakeOutcome TabletopWorld::execute(const TrialRequest& request, const State& sta
     ok = run.fail("no such policy in the symbolic world: " + name);
   }
   if (ok) run.out.end = m.encode(run.w);
+  if (rules_.doors_swing) {
+    const model::PredicateId leaves = name.find("open") == 0 ? vocabulary_->is_closed : vocabulary_->is_open;
+    const bool door = name == "open_container" || name == "open_door" || name == "close_container" ||
+                      name == "close_door";
+    for (const Atom& a : start.atoms())
+      if (!run.out.end.holds(a))
+        run.out.first_false.push_back({a, door && a.predicate == leaves ? 1.0 : 2.0});
+    for (const Atom& a : run.out.end.atoms())
+      if (!start.holds(a)) run.out.first_true.push_back({a, 2.0});
+  }
   return run.out;
 }
 

@@ -37,6 +37,13 @@ struct TabletopRules {
   };
   std::vector<GoodRange> good_ranges;
   double noise = 0;  // probability that any policy fails at random
+  // A grasp with a full hand opens it first, as the Simbody policies do: what it held drops to
+  // the floor (default: the grasp fails and nothing moves).
+  bool grasp_opens_first = false;
+  // Trials are watched as in Simbody, and a door swings through ajar: opening, IsClosed(c)
+  // reads false at 1 s and IsOpen(c) true at 2 s (closing the other way round); every other
+  // change at 2 s (default: unwatched trials).
+  bool doors_swing = false;
 };
 
 class TabletopWorld : public FakeWorld {
