@@ -678,8 +678,24 @@ class ContextualProposer : public ModelProposer {
             return true;
       return false;
     };
+    // A state that turned into another of the same objects (a cup no longer empty because it
+    // is half full) is an effect the model lacks, not a belief lost: a delete alone would hide
+    // it from the planning contexts that ask for the add.
+    auto turnedIntoAnother = [&](const Literal& pattern) {
+      for (const JudgedTrial& j : judged) {
+        if (!j.verdict.consistent) continue;
+        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
+        for (const Atom& gone : j.verdict.undeclared_deletes) {
+          if (!matches(pattern, gone, j.record->binding, ctx.domain, set)) continue;
+          for (const Atom& a : j.verdict.undeclared_adds)
+            if (a.args == gone.args && a.predicate != gone.predicate) return true;
+        }
+      }
+      return false;
+    };
     for (const StaleBelief& b : staleBeliefs(ctx, schema, relaxed, judged)) {
-      if (!sharesObject(b.pattern) || !protectedBy(b.pattern)) continue;
+      if (!sharesObject(b.pattern) || !protectedBy(b.pattern) || turnedIntoAnother(b.pattern))
+        continue;
       relaxed.del.push_back(b.pattern);
       ctx.refinements.push_back(
           {name, "added stale delete", literalText(ctx.domain, ctx.schemas[schema].schema.decl, b.pattern),
