@@ -73,7 +73,8 @@ double outlineRadius(const model::Shape& shape) {
 }
 
 // Whether the held object, its centre at `p` on the table `surface`, stays on the table's top
-// and clear of every other object standing in the height it will take up there.
+// and clear of every other object standing in the height it will take up there, and of the
+// table's button.
 bool spotIsFree(const sim::World& world, sim::BodyIndex held, sim::BodyIndex surface,
                 const Eigen::Vector3d& p, double top, double height) {
   const model::Shape& table = world.shape(surface);
@@ -81,6 +82,7 @@ bool spotIsFree(const sim::World& world, sim::BodyIndex held, sim::BodyIndex sur
   const Eigen::Vector3d local = world.pose(surface).inverse() * p;
   if (std::abs(local.x()) > table.size[0] / 2 - r || std::abs(local.y()) > table.size[1] / 2 - r)
     return false;
+  if (!world.keepsButtonFree(surface, p, r)) return false;
   for (sim::BodyIndex y : world.bodies(model::BodyRole::Object)) {
     if (y == held || world.holder(y)) continue;
     const Eigen::Isometry3d pose = world.pose(y);

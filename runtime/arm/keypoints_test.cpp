@@ -79,5 +79,23 @@ TEST_CASE("place_point on a table is the free spot nearest its centre") {
   CHECK(beside.z() == doctest::Approx(centre.z()));
 }
 
+TEST_CASE("place_point keeps a fixture's button free") {
+  // A lamp whose switch is in the middle of its top: the hand setting a block down there would
+  // press it. The block's outline (2.83 cm) keeps out of the press zone (1.5 cm) with 2 cm more:
+  // the first ring with room is the one at 8 cm.
+  SceneBuilder b;
+  const sim::BodyIndex panda = b.robot("panda", {0, 0, 0});
+  const sim::BodyIndex lamp = b.fixtureBox("lamp", {0.3, 0.3, 0.2}, {0.5, 0, 0.1});
+  b.keypoint(lamp, "button", {0, 0, 0.1});
+  const sim::BodyIndex held = b.block("held", {0.3, 0.3, 0.02});
+  auto world = sim::testing::buildWorld(b);
+  const EvaluationContext context{*world, b.domain, b.scene};
+  std::string error;
+  world->placeInHand(panda, held);
+  const Eigen::Vector3d spot = *placePoint(context, held, lamp, &error);
+  CHECK((spot.head<2>() - Eigen::Vector2d(0.5, 0)).norm() == doctest::Approx(0.08));
+  CHECK(world->keepsButtonFree(lamp, spot, 0.0283));
+}
+
 }  // namespace
 }  // namespace btgc::arm

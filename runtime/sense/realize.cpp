@@ -71,6 +71,8 @@ bool RealizeContext::spotIsFree(BodyIndex x, BodyIndex s, const Eigen::Vector3d&
       return false;
     }
   }
+  if (world_.role(s) == model::BodyRole::Fixture && !world_.keepsButtonFree(s, centre, rx))
+    return false;
   const double x_bottom = centre.z() - halfExtents(world_.shape(x)).z();
   const double x_top = centre.z() + halfExtents(world_.shape(x)).z();
   for (BodyIndex f : world_.bodies(model::BodyRole::Fixture)) {

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "runtime/sense/test_worlds.h"
 
 namespace btgc::sense {
@@ -138,6 +140,27 @@ TEST_CASE("an object set up on a table keeps off a fixture lying on it") {
     on_board += std::abs(lego.x() - board.x()) < reach_x && std::abs(lego.y() - board.y()) < reach_y;
   }
   CHECK(on_board == 0);
+}
+
+TEST_CASE("an object set up on a device keeps its button free") {
+  // The radio's switch is in the middle of its top: a hand picking the soup up from there would
+  // press it.
+  Example cook("cook_meal.btg");
+  PredicateSensor sensor(*cook.domain, *cook.set);
+  int set_up = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::unique_ptr<sim::World> world = cook.world();
+    RealizeOptions options;
+    options.seed = seed;
+    const RealizeResult r =
+        realizeState(*world, sensor, literals(cook, {"On(soup, radio)"}), options);
+    if (!r.ok) continue;
+    ++set_up;
+    const Eigen::Vector3d soup = world->pose(cook.body("soup")).translation();
+    const Eigen::Vector3d button = *world->buttonPoint(cook.body("radio"));
+    CHECK(std::hypot(soup.x() - button.x(), soup.y() - button.y()) > 0.035 + 0.015);
+  }
+  CHECK(set_up >= 10);
 }
 
 TEST_CASE("set-ups are reproducible from the seed") {

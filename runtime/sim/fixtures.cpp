@@ -17,8 +17,6 @@ constexpr double kHandleWidth = 0.02;         // m
 constexpr double kGapHalfDepth = 0.02;        // |x|
 constexpr double kGapZMin = -0.045, kGapZMax = 0.015;
 constexpr double kReleaseMargin = 1e-3;
-// A TCP within this distance of a button presses it; it toggles on entering the zone.
-constexpr double kPressRadius = 0.015;  // m
 
 bool movesRelativeToRoot(const urdf::ModelInterface& model, const urdf::Link& link) {
   for (urdf::LinkConstSharedPtr l = model.getLink(link.name); l && l->parent_joint;
@@ -170,8 +168,9 @@ void World::Impl::updateSwitches() {
     bool in_zone = false;
     for (const RobotInstance& robot : robots) {
       if (!robot.tcp_mobod.isValid()) continue;
-      SimTK::Vec3 tcp = matter.getMobilizedBody(robot.tcp_mobod).getBodyOriginLocation(s);
-      in_zone = in_zone || (tcp - *button).norm() <= kPressRadius;
+      const SimTK::MobilizedBody& hand = matter.getMobilizedBody(robot.tcp_mobod);
+      in_zone = in_zone || ((hand.getBodyOriginLocation(s) - *button).norm() <= kPressRadius &&
+                            hand.getBodyOriginVelocity(s).norm() <= kPressSpeed);
     }
     if (in_zone && !sw.pressed) sw.switched_on = !sw.switched_on;
     sw.pressed = in_zone;

@@ -1,6 +1,7 @@
 // Articulated fixtures (stdlib/robots/fixtures/*.urdf), handle grips and switches in the World.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/sim/test_scenes.h"
@@ -170,6 +171,31 @@ TEST_CASE("a button toggles when the TCP comes to it, and again only after it le
   w->setSwitchedOn(lamp, true);
   w->restore(before);
   CHECK_FALSE(w->switchedOn(lamp));
+}
+
+TEST_CASE("a hand sweeping past a button does not press it") {
+  SceneBuilder b;
+  BodyIndex panda = b.robot("panda", {0, 0, 0});
+  BodyIndex lamp = b.fixtureBox("lamp", {0.1, 0.1, 0.2}, {0.5, 0, 0.1});
+  b.keypoint(lamp, "button", {0, 0, 0.1});
+  auto w = testing::buildWorld(b);
+  // Across the button 2 mm above it, 20 cm in 0.5 s (0.4 m/s through the press zone).
+  const Eigen::VectorXd from = testing::handDownAt(0.40, 0.202), to = testing::handDownAt(0.60, 0.202);
+  w->setSetpoint(panda, {from, Eigen::VectorXd::Zero(7), {}});
+  w->settle(1.0);
+  double closest = 1.0;
+  const double start = w->time();
+  for (int k = 1; k <= 70; ++k) {
+    w->setSetpoint(panda, testing::minimumJerk(from, to, w->time() - start, 0.5));
+    w->advance(0.01);
+    closest = std::min(closest, (w->tcpPose(panda).translation() - *w->buttonPoint(lamp)).norm());
+  }
+  REQUIRE(closest < 0.015);  // it did pass through the zone
+  CHECK_FALSE(w->switchedOn(lamp));
+  // Coming to rest on it presses it.
+  w->setSetpoint(panda, {testing::handDownAt(0.5, 0.205), Eigen::VectorXd::Zero(7), {}});
+  w->settle(1.0);
+  CHECK(w->switchedOn(lamp));
 }
 
 }  // namespace

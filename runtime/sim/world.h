@@ -233,6 +233,11 @@ class World {
   bool switchedOn(BodyIndex fixture) const;       // false for a fixture without a switch
   void setSwitchedOn(BodyIndex fixture, bool on);  // scenario set-up
   std::optional<Eigen::Vector3d> buttonPoint(BodyIndex fixture) const;
+  // Whether a body of outline radius `radius` (seen from above) standing with its centre over
+  // `centre` leaves the fixture's button free: its outline stays out of the press zone, so the
+  // hand that sets it down or picks it up there never presses the switch. Spots for objects on
+  // a fixture (set-ups, place_point) keep buttons free. True for a fixture without a switch.
+  bool keepsButtonFree(BodyIndex fixture, const Eigen::Vector3d& centre, double radius) const;
   // Heating: every second an object's centre spends in the interior of a fixture whose switch
   // is on (an oven, a microwave) adds one second to its heat.
   double heat(BodyIndex object) const;             // s

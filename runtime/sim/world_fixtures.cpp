@@ -1,5 +1,6 @@
 // The World's public face of articulated fixtures and switches (the mechanics: fixtures.cpp).
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "runtime/sim/bins.h"
@@ -92,6 +93,14 @@ void World::setSwitchedOn(BodyIndex fixture, bool on) {
 std::optional<Eigen::Vector3d> World::buttonPoint(BodyIndex fixture) const {
   if (auto p = impl_->buttonPoint(impl_->state(), fixture)) return toEigen(*p);
   return std::nullopt;
+}
+
+bool World::keepsButtonFree(BodyIndex fixture, const Eigen::Vector3d& centre,
+                            double radius) const {
+  const std::optional<Eigen::Vector3d> button = buttonPoint(fixture);
+  if (!button) return true;
+  return std::hypot(button->x() - centre.x(), button->y() - centre.y()) >
+         radius + kPressRadius + kButtonClearance;
 }
 
 double World::heat(BodyIndex object) const {

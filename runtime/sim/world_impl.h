@@ -112,6 +112,13 @@ struct FixtureInstance {
 
 // Switches: any fixture with a `button` (a URDF link or a scene keypoint). State that the
 // World's rules change between steps, saved in snapshots.
+// A TCP within this distance of a button, moving slower than this, presses it; it toggles on
+// entering the zone. A press comes to rest on the button; a hand sweeping past does not press.
+inline constexpr double kPressRadius = 0.015;  // m
+inline constexpr double kPressSpeed = 0.05;    // m/s
+// Spots for objects on a fixture keep this much more room round the press zone (the fingers
+// are wider than the TCP point).
+inline constexpr double kButtonClearance = 0.02;  // m
 struct FixtureState {
   bool switched_on = false;
   bool pressed = false;  // a TCP is in the button's press zone (a press toggles on entering it)
