@@ -1,5 +1,6 @@
 #include "runtime/arm/fixture_primitives.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -62,7 +63,11 @@ class Swing : public FixtureMotion {
       *reason = "the gripped part slides; use pull or push";
       return std::nullopt;
     }
-    return arcWaypoints(start, hinge_, joint->axis, angle_, kChord);
+    // The door turns no further than its stops, and the hand with it: a swing past one ends
+    // there (a door pushed shut is shut, however far the push was meant to go).
+    const double angle =
+        std::clamp(angle_, joint->lower - joint->position, joint->upper - joint->position);
+    return arcWaypoints(start, hinge_, joint->axis, angle, kChord);
   }
 
  private:
@@ -86,11 +91,14 @@ class Slide : public FixtureMotion {
       return std::nullopt;
     }
     const Eigen::Vector3d direction = (out_ ? 1.0 : -1.0) * joint->axis;
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(distance_) / kSlideStep)));
+    // As a swing: a drawer slides no further than its stops.
+    const double room = out_ ? joint->upper - joint->position : joint->position - joint->lower;
+    const double distance = std::min(distance_, std::max(0.0, room));
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(distance) / kSlideStep)));
     std::vector<Eigen::Isometry3d> poses;
     for (int k = 1; k <= steps; ++k) {
       Eigen::Isometry3d pose = start;
-      pose.translation() += direction * (distance_ * k / steps);
+      pose.translation() += direction * (distance * k / steps);
       poses.push_back(pose);
     }
     return poses;

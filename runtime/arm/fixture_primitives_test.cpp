@@ -58,6 +58,21 @@ TEST_CASE("open_door swings the cabinet door open; it stays; close_door shuts it
   CHECK(k.door() < 5 * M_PI / 180);
 }
 
+TEST_CASE("a door pushed further than its stop is shut; a shut one pushed stays shut") {
+  // close_door's swing is relative: 110 deg from a door open 60 deg ends at the stop, not in a
+  // hand straining past it; from a shut door it does not move.
+  Kitchen k;
+  k.world->setArticulation(k.cabinet, 60 * M_PI / 180);
+  k.world->settle(0.5);
+  const double swing = -110 * M_PI / 180, approach = 0.08;
+  REQUIRE(k.run("close_door", {k.panda, k.cabinet}, {swing, approach}).status == StepStatus::Success);
+  k.world->settle(0.5);
+  CHECK(k.door() < 5 * M_PI / 180);
+  REQUIRE(k.run("close_door", {k.panda, k.cabinet}, {swing, approach}).status == StepStatus::Success);
+  k.world->settle(0.5);
+  CHECK(k.door() < 5 * M_PI / 180);
+}
+
 TEST_CASE("put_inside: a closed door blocks the block; through the open door it goes in") {
   Kitchen k;
   REQUIRE(k.run("top_grasp", {k.panda, k.a}).status == StepStatus::Success);
