@@ -11,7 +11,8 @@ add_library(btgc_ground STATIC
   system_file.cpp
   trial_pool.cpp
   grounding_context.cpp start_states.cpp planned_states.cpp extension.cpp verifier.cpp refiner.cpp completeness.cpp
-  contextual_proposer.cpp evidence_model.cpp llm_client.cpp llm_proposer.cpp cache.cpp ground.cpp report.cpp)
+  contextual_proposer.cpp contextual_relaxation.cpp evidence_model.cpp
+  llm_client.cpp llm_proposer.cpp cache.cpp ground.cpp report.cpp)
 # Debian's cpp-httplib is compiled (libcpp-httplib.so, with OpenSSL): its pkg-config file carries
 # the -DCPPHTTPLIB_*_SUPPORT flags the header's class layouts depend on. See docs/decisions/009.
 find_package(PkgConfig REQUIRED)

@@ -14,1007 +14,492 @@
 // Refinement of failed verifications is the Refiner's (refiner.h); this proposer adds a
 // parameter to a derived schema (extension.h) and narrows a model to the situation most
 // successes share when the refiner finds nothing (see docs/grounding.md, Phase 3).
+//
+// The class is declared in contextual_proposer_impl.h; its relaxation (a precondition dropped
+// after trials without it) is in contextual_relaxation.cpp.
 #include <algorithm>
 #include <limits>
-#include <map>
-#include <set>
 
 #include "compiler/ground/completeness.h"
+#include "compiler/ground/contextual_proposer_impl.h"
 #include "compiler/ground/evidence_model.h"
 #include "compiler/ground/induce.h"
 #include "compiler/ground/proposer.h"
 #include "compiler/ground/start_states.h"
 #include "compiler/ground/verifier.h"
 
-namespace btgc::ground {
-
-using model::GroundLiteral;
-using model::Literal;
-using model::ObjectIndex;
-using model::Term;
-
-namespace {
+namespace btgc::ground::detail {
 
 constexpr std::size_t kProbeTrials = 8;      // first evidence for a schema with holes
-constexpr std::size_t kTargetedTrials = 4;   // per schema and needed literal
 constexpr std::size_t kContextBudget = 32;   // trials per feedback cycle for context work
 
-// A probe may run more trials than the budget has left (a batch is not cut): the budget stops at
-// zero, it does not wrap round to "unlimited".
-void spend(std::size_t& budget, std::size_t trials) { budget -= std::min(budget, trials); }
+std::string ContextualProposer::name() const { return "contextual"; }
 
-// Trials without a precondition that must have run before it is dropped: in the simulation most
-// starts of a strange situation do not set up, and one lucky trial is no evidence.
-constexpr std::size_t kMinRelaxEvidence = 2;
-
-
-class ContextualProposer : public ModelProposer {
- public:
-  std::string name() const override { return "contextual"; }
-
-  std::size_t propose(GroundingContext& ctx, const PlanCheck* check) override {
-    what_if_solved_.clear();  // answers for this round's contexts only
-    std::size_t proposed = 0;
-    for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i)
-      proposed += proposeFromEvidence(ctx, i, check == nullptr);
-    if (check) {
-      std::size_t budget = kContextBudget;
-      for (const FailedTask& f : check->failed) {
-        if (ctx.stopRequested()) break;
-        proposed += useContext(ctx, *check, f, budget);
-      }
-      // Nothing in the round, which would end the loop: the what-if answers after the best,
-      // with a budget of their own.
-      if (proposed == 0 && !ctx.stopRequested()) {
-        std::size_t last_resort = kContextBudget;
-        proposed += relaxWhatIf(ctx, *check, last_resort, std::numeric_limits<std::size_t>::max());
-      }
+std::size_t ContextualProposer::propose(GroundingContext& ctx, const PlanCheck* check) {
+  what_if_solved_.clear();  // answers for this round's contexts only
+  std::size_t proposed = 0;
+  for (std::uint32_t i = 0; i < ctx.schemas.size() && !ctx.stopRequested(); ++i)
+    proposed += proposeFromEvidence(ctx, i, check == nullptr);
+  if (check) {
+    std::size_t budget = kContextBudget;
+    for (const FailedTask& f : check->failed) {
+      if (ctx.stopRequested()) break;
+      proposed += useContext(ctx, *check, f, budget);
     }
-    return proposed;
-  }
-
-  RefinementProposal refine(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
-                            const VerificationOutcome& outcome) override {
-    RefinementProposal r =
-        extendedInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
-    if (!r.model && ctx.schemas[schema].schema.decl.pre.hole) return narrowedToSituation(ctx, schema, model, outcome, r);
-    return r;
-  }
-
- private:
-
-  // ---- evidence for one schema
-
-  // Tried, and no trial's policy ran through.
-  bool neverRanThrough(const GroundingContext& ctx, std::uint32_t schema) const {
-    const std::vector<LiftedTrial>& trials = ctx.lifted(schema);
-    return !trials.empty() &&
-           std::none_of(trials.begin(), trials.end(), [](const LiftedTrial& t) { return t.ran(); });
-  }
-
-  // Tried, and no trial that ran through changed anything (a place probed only with empty hands).
-  bool neverChanged(const GroundingContext& ctx, std::uint32_t schema) const {
-    return !ctx.lifted(schema).empty() && effectiveTrials(ctx, schema) == 0;
-  }
-
-  std::size_t effectiveTrials(const GroundingContext& ctx, std::uint32_t schema) const {
-    std::size_t n = 0;
-    for (const LiftedTrial& t : ctx.lifted(schema))
-      if (t.ran() && t.changed()) ++n;
-    return n;
-  }
-
-  static StartQuery startsWhere(std::uint32_t schema, std::size_t count,
-                                std::vector<Literal> holds) {
-    StartQuery q;
-    q.schema = schema;
-    q.count = count;
-    q.holds = std::move(holds);
-    return q;
-  }
-
-  // Runs q.count trials of the schema's first template from the starts q asks for.
-  std::size_t probe(GroundingContext& ctx, const StartQuery& q, const std::string& purpose) {
-    const std::uint32_t schema = q.schema;
-    SchemaState& s = ctx.schemas[schema];
-    if (s.schema.decl.policies.empty()) return 0;
-    model::PolicyId policy = s.schema.decl.policies.front();
-    std::vector<TrialPlan> plans;
-    for (const Start& st : chooseStarts(ctx, q, ctx.rng)) {
-      TrialPlan p;
-      p.schema = schema;
-      p.task_set = st.task_set;
-      p.binding = st.binding;
-      p.policy = policy;
-      p.hyperparameters = ctx.sampler.evaluations(schema, policy) == 0 && ctx.options.use_execution_contexts
-                              ? ctx.sampler.incumbent(schema, policy)
-                              : ctx.sampler.sample(schema, policy, ctx.rng);
-      p.start = st.literals;
-      p.randomize_others = st.randomize_others;
-      p.purpose = purpose;
-      plans.push_back(std::move(p));
+    // Nothing in the round, which would end the loop: the what-if answers after the best,
+    // with a budget of their own.
+    if (proposed == 0 && !ctx.stopRequested()) {
+      std::size_t last_resort = kContextBudget;
+      proposed += relaxWhatIf(ctx, *check, last_resort, std::numeric_limits<std::size_t>::max());
     }
-    std::vector<std::size_t> ids = ctx.run(plans);
-    for (std::size_t id : ids) {  // an effect is good news for these hyperparameters
-      const TrialRecord& r = ctx.log[id];
-      if (!r.result.realized) continue;
-      bool changed = r.result.start != r.result.end;
-      ctx.sampler.feedback(schema, r.policy, r.hyperparameters,
-                           trialScore(false, r.result.policy_succeeded, 0) + (changed ? 0.5 : 0));
-    }
-    return ids.size();
   }
+  return proposed;
+}
 
-  std::size_t proposeFromEvidence(GroundingContext& ctx, std::uint32_t schema, bool blind) {
-    SchemaState& s = ctx.schemas[schema];
-    if (s.infeasible || s.candidate || s.verified) return 0;
-    if (!s.schema.hasHoles()) return ctx.propose(schema, s.schema.given(), "as written") ? 1 : 0;
-    std::string why;
-    std::optional<ActionModel> m;
-    if (effectiveTrials(ctx, schema) > 0) m = inducedModel(ctx, schema, s.required_add, &why);
-    // No model yet, or (without planning contexts) every earlier one was rejected: more
-    // evidence from new starts, the pre the user wrote holding when there is one.
-    bool stale = m && std::find(s.proposed.begin(), s.proposed.end(), ctx.text(schema, *m)) !=
-                          s.proposed.end();
-    if (!m || (stale && blind)) {
-      std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
-                                                          : s.schema.given().pre;
-      // A policy that never ran through (a two-arm place from the initial state), or ran and
-      // never changed anything (a place probed with empty hands), starts where another action's
-      // trials left the objects it is given.
-      StartQuery q = startsWhere(schema, kProbeTrials, holds);
-      q.created_first = neverRanThrough(ctx, schema) || neverChanged(ctx, schema);
-      probe(ctx, q, "probe");
-      m = inducedModel(ctx, schema, s.required_add, &why);
-    }
-    if (!m) {
-      s.note = "no model: " + why;
-      return 0;
-    }
-    return ctx.propose(schema, *m, why) ? 1 : 0;
+RefinementProposal ContextualProposer::refine(GroundingContext& ctx, std::uint32_t schema,
+                                              const ActionModel& model,
+                                              const VerificationOutcome& outcome) {
+  RefinementProposal r =
+      extendedInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
+  if (!r.model && ctx.schemas[schema].schema.decl.pre.hole) return narrowedToSituation(ctx, schema, model, outcome, r);
+  return r;
+}
+
+// ---- evidence for one schema
+
+// Tried, and no trial's policy ran through.
+bool ContextualProposer::neverRanThrough(const GroundingContext& ctx, std::uint32_t schema) const {
+  const std::vector<LiftedTrial>& trials = ctx.lifted(schema);
+  return !trials.empty() &&
+         std::none_of(trials.begin(), trials.end(), [](const LiftedTrial& t) { return t.ran(); });
+}
+
+// Tried, and no trial that ran through changed anything (a place probed only with empty hands).
+bool ContextualProposer::neverChanged(const GroundingContext& ctx, std::uint32_t schema) const {
+  return !ctx.lifted(schema).empty() && effectiveTrials(ctx, schema) == 0;
+}
+
+std::size_t ContextualProposer::effectiveTrials(const GroundingContext& ctx,
+                                                std::uint32_t schema) const {
+  std::size_t n = 0;
+  for (const LiftedTrial& t : ctx.lifted(schema))
+    if (t.ran() && t.changed()) ++n;
+  return n;
+}
+
+StartQuery ContextualProposer::startsWhere(std::uint32_t schema, std::size_t count,
+                                           std::vector<Literal> holds) {
+  StartQuery q;
+  q.schema = schema;
+  q.count = count;
+  q.holds = std::move(holds);
+  return q;
+}
+
+// Runs q.count trials of the schema's first template from the starts q asks for.
+std::size_t ContextualProposer::probe(GroundingContext& ctx, const StartQuery& q,
+                                      const std::string& purpose) {
+  const std::uint32_t schema = q.schema;
+  SchemaState& s = ctx.schemas[schema];
+  if (s.schema.decl.policies.empty()) return 0;
+  model::PolicyId policy = s.schema.decl.policies.front();
+  std::vector<TrialPlan> plans;
+  for (const Start& st : chooseStarts(ctx, q, ctx.rng)) {
+    TrialPlan p;
+    p.schema = schema;
+    p.task_set = st.task_set;
+    p.binding = st.binding;
+    p.policy = policy;
+    p.hyperparameters = ctx.sampler.evaluations(schema, policy) == 0 && ctx.options.use_execution_contexts
+                            ? ctx.sampler.incumbent(schema, policy)
+                            : ctx.sampler.sample(schema, policy, ctx.rng);
+    p.start = st.literals;
+    p.randomize_others = st.randomize_others;
+    p.purpose = purpose;
+    plans.push_back(std::move(p));
   }
-
-  // ---- planning contexts
-
-  const ActionModel* currentModel(const GroundingContext& ctx, std::uint32_t schema) const {
-    const SchemaState& s = ctx.schemas[schema];
-    if (s.candidate) return &*s.candidate;
-    if (s.verified) return &s.verified->model;
-    return nullptr;
+  std::vector<std::size_t> ids = ctx.run(plans);
+  for (std::size_t id : ids) {  // an effect is good news for these hyperparameters
+    const TrialRecord& r = ctx.log[id];
+    if (!r.result.realized) continue;
+    bool changed = r.result.start != r.result.end;
+    ctx.sampler.feedback(schema, r.policy, r.hyperparameters,
+                         trialScore(false, r.result.policy_succeeded, 0) + (changed ? 0.5 : 0));
   }
+  return ids.size();
+}
 
-  // Binds the literal's parameters to the ground literal's objects; nullopt if types clash.
-  std::optional<std::vector<ObjectIndex>> partialBinding(const GroundingContext& ctx,
-                                                         const model::TaskSet& set,
-                                                         const model::ActionSchema& decl,
-                                                         const Literal& lifted,
-                                                         const GroundLiteral& ground) const {
-    std::vector<ObjectIndex> partial(decl.params.size(), model::kNone);
-    for (std::size_t k = 0; k < lifted.args.size(); ++k) {
-      const Term& t = lifted.args[k];
-      if (t.kind != Term::Kind::Param) return std::nullopt;
-      ObjectIndex o = ground.args[k];
-      if (!ctx.domain.isSubtype(set.objects[o].type, decl.params[t.param].type.object_type))
-        return std::nullopt;
-      if (partial[t.param] != model::kNone && partial[t.param] != o) return std::nullopt;
-      partial[t.param] = o;
-    }
-    return partial;
+std::size_t ContextualProposer::proposeFromEvidence(GroundingContext& ctx, std::uint32_t schema,
+                                                    bool blind) {
+  SchemaState& s = ctx.schemas[schema];
+  if (s.infeasible || s.candidate || s.verified) return 0;
+  if (!s.schema.hasHoles()) return ctx.propose(schema, s.schema.given(), "as written") ? 1 : 0;
+  std::string why;
+  std::optional<ActionModel> m;
+  if (effectiveTrials(ctx, schema) > 0) m = inducedModel(ctx, schema, s.required_add, &why);
+  // No model yet, or (without planning contexts) every earlier one was rejected: more
+  // evidence from new starts, the pre the user wrote holding when there is one.
+  bool stale = m && std::find(s.proposed.begin(), s.proposed.end(), ctx.text(schema, *m)) !=
+                        s.proposed.end();
+  if (!m || (stale && blind)) {
+    std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
+                                                        : s.schema.given().pre;
+    // A policy that never ran through (a two-arm place from the initial state), or ran and
+    // never changed anything (a place probed with empty hands), starts where another action's
+    // trials left the objects it is given.
+    StartQuery q = startsWhere(schema, kProbeTrials, holds);
+    q.created_first = neverRanThrough(ctx, schema) || neverChanged(ctx, schema);
+    probe(ctx, q, "probe");
+    m = inducedModel(ctx, schema, s.required_add, &why);
   }
+  if (!m) {
+    s.note = "no model: " + why;
+    return 0;
+  }
+  return ctx.propose(schema, *m, why) ? 1 : 0;
+}
 
-  // A schema that may add a needed literal: its lifted form, and the objects it binds.
-  struct Option {
-    std::uint32_t schema;
-    Literal lifted;
-    std::vector<ObjectIndex> partial;
-  };
+// ---- planning contexts
 
-  // Whether the trials say enough to ask the schema to add the literal. Once achieved for one
-  // type of a parameter and never for four others (put_inside into the open oven, onto tables),
-  // it is one trial short of an effect of that type (typedEffect): asked now, the schema would
-  // be asked to add it everywhere and fail. So the trial that achieved it is replicated first:
-  // the same objects, and every atom that names one of them as it was at its start (the oven
-  // open, which a random start seldom has, and which no literal over `c: surface` can say).
-  // False when the budget has no room for that this cycle.
-  bool enoughOfType(GroundingContext& ctx, const Option& o, const GroundLiteral& needed,
-                    const model::TaskSet& set, std::size_t& budget) {
-    const SchemaState& s = ctx.schemas[o.schema];
-    if (!s.schema.decl.add.hole || s.schema.specialized || typedEffect(ctx, o.schema, o.lifted) ||
-        !typedEffect(ctx, o.schema, o.lifted, 1))
-      return true;
-    const std::optional<std::size_t> index = indexOf(s.space, o.lifted);
-    if (!index || s.schema.decl.policies.empty()) return true;
-    if (budget < kTargetedTrials / 2 || ctx.stopRequested()) return false;
-    for (const LiftedTrial& t : ctx.lifted(o.schema)) {
-      if (!t.ran() || t.start[*index] || !t.end[*index]) continue;
-      const TrialRecord& achieved = *t.record;
-      auto names = [&](const Atom& a) {
-        return std::any_of(a.args.begin(), a.args.end(), [&](ObjectIndex x) {
-          return std::find(achieved.binding.begin(), achieved.binding.end(), x) != achieved.binding.end();
-        });
-      };
-      TrialPlan p;
-      p.schema = o.schema;
-      p.task_set = achieved.task_set;
-      p.binding = achieved.binding;
-      p.policy = achieved.policy;
-      p.hyperparameters = achieved.hyperparameters;
-      for (const Atom& a : achieved.result.start.atoms())
-        if (names(a)) p.start.push_back(GroundLiteral{a.predicate, a.args, false, {}});
-      // The others are random: the effect itself must stay false at the start.
-      const model::TaskSet& achieved_set = ctx.taskSet(achieved.task_set);
-      if (std::optional<Atom> effect = groundLiteral(o.lifted, t.binding, ctx.domain, achieved_set))
-        p.start.push_back(GroundLiteral{effect->predicate, effect->args, true, {}});
-      p.purpose = "replicate trial " + std::to_string(achieved.id) + " for " +
-                  ctx.domain.toString(needed, set);
-      spend(budget, ctx.run(std::vector<TrialPlan>(kTargetedTrials / 2, p)).size());
-      break;
-    }
+const ActionModel* ContextualProposer::currentModel(const GroundingContext& ctx,
+                                                    std::uint32_t schema) const {
+  const SchemaState& s = ctx.schemas[schema];
+  if (s.candidate) return &*s.candidate;
+  if (s.verified) return &s.verified->model;
+  return nullptr;
+}
+
+// Binds the literal's parameters to the ground literal's objects; nullopt if types clash.
+std::optional<std::vector<ObjectIndex>> ContextualProposer::partialBinding(
+    const GroundingContext& ctx, const model::TaskSet& set, const model::ActionSchema& decl,
+    const Literal& lifted, const GroundLiteral& ground) const {
+  std::vector<ObjectIndex> partial(decl.params.size(), model::kNone);
+  for (std::size_t k = 0; k < lifted.args.size(); ++k) {
+    const Term& t = lifted.args[k];
+    if (t.kind != Term::Kind::Param) return std::nullopt;
+    ObjectIndex o = ground.args[k];
+    if (!ctx.domain.isSubtype(set.objects[o].type, decl.params[t.param].type.object_type))
+      return std::nullopt;
+    if (partial[t.param] != model::kNone && partial[t.param] != o) return std::nullopt;
+    partial[t.param] = o;
+  }
+  return partial;
+}
+
+// Whether the trials say enough to ask the schema to add the literal. Once achieved for one
+// type of a parameter and never for four others (put_inside into the open oven, onto tables),
+// it is one trial short of an effect of that type (typedEffect): asked now, the schema would
+// be asked to add it everywhere and fail. So the trial that achieved it is replicated first:
+// the same objects, and every atom that names one of them as it was at its start (the oven
+// open, which a random start seldom has, and which no literal over `c: surface` can say).
+// False when the budget has no room for that this cycle.
+bool ContextualProposer::enoughOfType(GroundingContext& ctx, const Option& o,
+                                      const GroundLiteral& needed, const model::TaskSet& set,
+                                      std::size_t& budget) {
+  const SchemaState& s = ctx.schemas[o.schema];
+  if (!s.schema.decl.add.hole || s.schema.specialized || typedEffect(ctx, o.schema, o.lifted) ||
+      !typedEffect(ctx, o.schema, o.lifted, 1))
     return true;
-  }
-
-  // Some schema should add `needed`.
-  std::size_t seekAchiever(GroundingContext& ctx, std::uint32_t task_set, const GroundLiteral& needed,
-                           std::size_t& budget) {
-    const model::TaskSet& set = ctx.taskSet(task_set);
-    std::vector<Option> options;
-    for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
-      const SchemaState& s = ctx.schemas[i];
-      if (s.infeasible) continue;
-      for (const Literal& l : s.space.literals) {
-        if (l.predicate != needed.predicate) continue;
-        if (auto partial = partialBinding(ctx, set, s.schema.decl, l, needed))
-          options.push_back({i, l, *partial});
-      }
-    }
-    // A model adds it already: the literal is not missing an achiever, the achiever is blocked
-    // (relaxation and the what-if questions are for that).
-    for (const Option& o : options)
-      if (const ActionModel* m = currentModel(ctx, o.schema))
-        if (contains(m->add, o.lifted)) return 0;
-    // First a schema whose trials already made the literal true.
-    for (const Option& o : options) {
-      SchemaState& s = ctx.schemas[o.schema];
-      if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
-      std::optional<std::size_t> index = indexOf(s.space, o.lifted);
-      bool seen = false;
-      for (const LiftedTrial& t : ctx.lifted(o.schema))
-        seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
-      if (!seen) continue;
-      if (!enoughOfType(ctx, o, needed, set, budget)) return 0;  // more next cycle
-      if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
-    }
-    // Then a verified action that consumes it, which may be a toggle (press_switch switches off
-    // what is on): started where it is false, its policy may make it true, in another situation.
-    for (const Option& o : options) {
-      if (budget < kTargetedTrials || ctx.stopRequested()) break;
-      const SchemaState& s = ctx.schemas[o.schema];
-      if (s.verified && s.schema.decl.pre.hole && contains(s.verified->model.pre, o.lifted) &&
-          contains(s.verified->model.del, o.lifted))
-        if (std::size_t n = toggledBack(ctx, o.schema, o.lifted, o.partial, needed, set, budget))
-          return n;
-    }
-    // Then experiments: the first few candidate schemas from starts where the literal is false,
-    // those tried for it in vain the fewest times first (the pie after the chicken leg would
-    // repeat the same experiments on the same schemas; the schemas after them get their turn).
-    auto inVain = [&](const Option& o) {
-      const std::vector<Literal>& v = ctx.schemas[o.schema].sought_in_vain;
-      return std::count_if(v.begin(), v.end(), [&](const Literal& l) { return sameLiteral(l, o.lifted); });
-    };
-    std::stable_sort(options.begin(), options.end(),
-                     [&](const Option& a, const Option& b) { return inVain(a) < inVain(b); });
-    std::size_t proposed = 0, tried = 0;
-    for (const Option& o : options) {
-      if (budget < kTargetedTrials || ctx.stopRequested() || tried >= 2) break;
-      SchemaState& s = ctx.schemas[o.schema];
-      if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
-      // An action whose precondition requires the literal is not what adds it; one whose model
-      // adds it already is not what is missing (the failure is elsewhere).
-      if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
-      if (const ActionModel* m = currentModel(ctx, o.schema))
-        if (contains(m->pre, o.lifted) || contains(m->add, o.lifted)) continue;
-      ++tried;
-      bool seen = false, cut_short = false;
-      for (const std::vector<Literal>& holds : experimentStarts(ctx, o.schema, o.lifted)) {
-        if (budget < kTargetedTrials / 2 || ctx.stopRequested()) {
-          cut_short = true;
-          break;
-        }
-        StartQuery q =
-            startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
-        q.partial = o.partial;
-        // The situations other actions created first: a pour for IsHalfFull(cup) needs the milk
-        // in the hand, which only the end of a Pick trial has (in the physics, random starts
-        // with an object in the hand are rare).
-        q.created_first = true;
-        spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
-        std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
-        for (const LiftedTrial& t : ctx.lifted(o.schema))
-          seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
-        if (seen) break;
-      }
-      if (!seen && !cut_short) ctx.schemas[o.schema].sought_in_vain.push_back(o.lifted);
-      if (seen && !enoughOfType(ctx, o, needed, set, budget)) break;  // more next cycle
-      if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
-    }
-    return proposed;
-  }
-
-  // The model of the schema's trials started where `consumed` was false (experiments first when
-  // none of them made it true), when that model adds something else: the other way round of a
-  // toggle, a variant of the verified schema (reinduceWithout, proposeVariant).
-  std::size_t toggledBack(GroundingContext& ctx, std::uint32_t schema, const Literal& consumed,
-                          const std::vector<ObjectIndex>& partial, const GroundLiteral& needed,
-                          const model::TaskSet& set, std::size_t& budget) {
-    const std::optional<std::size_t> index = indexOf(ctx.schemas[schema].space, consumed);
-    if (!index) return 0;
-    auto without = [&](bool* made_true) {
-      std::vector<std::size_t> ids;
-      for (const LiftedTrial& t : ctx.lifted(schema)) {
-        if (!t.record->result.realized || t.start[*index]) continue;
-        ids.push_back(t.record->id);
-        if (t.ran() && t.end[*index]) *made_true = true;
-      }
-      return ids;
-    };
-    bool made_true = false;
-    std::vector<std::size_t> ids = without(&made_true);
-    if (!made_true) {
-      std::vector<model::Literal>& probed = ctx.schemas[schema].toggle_probed;
-      if (budget < kTargetedTrials || contains(probed, consumed)) return 0;
-      probed.push_back(consumed);
-      StartQuery q = startsWhere(schema, kTargetedTrials, experimentStarts(ctx, schema, consumed).front());
-      q.partial = partial;
-      q.created_first = true;
-      spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
-      ids = without(&made_true);
-      if (!made_true) return 0;
-    }
-    return reinduceWithout(ctx, schema, consumed, ids);
-  }
-
-  // Where to try whether a schema's policy makes `wanted` true: starts where it is false and the
-  // precondition holds (as written, or as the current model has it), then the same with one
-  // precondition the action does not consume turned around, since another situation may be what
-  // makes the policy achieve it (put_inside puts a book into an open cabinet, onto a closed one).
-  std::vector<std::vector<Literal>> experimentStarts(const GroundingContext& ctx,
-                                                     std::uint32_t schema, const Literal& wanted) const {
-    const SchemaState& s = ctx.schemas[schema];
-    Literal absent = wanted;
-    absent.negated = true;
-    std::vector<Literal> pre;
-    if (!s.schema.decl.pre.hole) pre = s.schema.given().pre;
-    else if (const ActionModel* m = currentModel(ctx, schema)) pre = m->pre;
-    pre.erase(std::remove_if(pre.begin(), pre.end(),
-                             [&](const Literal& l) { return l.predicate == wanted.predicate; }),
-              pre.end());
-    std::vector<std::vector<Literal>> out;
-    std::vector<Literal> base{absent};
-    base.insert(base.end(), pre.begin(), pre.end());
-    out.push_back(base);
-    if (!s.schema.decl.pre.hole) return out;
-    const ActionModel* m = currentModel(ctx, schema);
-    for (std::size_t i = 0; i < pre.size(); ++i) {
-      if (pre[i].negated || (m && contains(m->del, pre[i]))) continue;
-      std::vector<Literal> flipped = base;
-      flipped[i + 1].negated = true;
-      out.push_back(std::move(flipped));
-    }
-    return out;
-  }
-
-  // The effect a task needs belongs to a narrower type of one of its parameters (typedEffect):
-  // the copy of the schema with that type is asked to add it, starting from the trials that fit
-  // it; the schema keeps what it does elsewhere. nullopt: not such an effect (or the schema is a
-  // copy already, its add clause was written, or a copy of that name exists).
-  std::optional<std::size_t> requireAddOfType(GroundingContext& ctx, std::uint32_t schema,
-                                              const Literal& lifted, const GroundLiteral& needed,
-                                              const model::TaskSet& set) {
-    const SchemaState& s = ctx.schemas[schema];
-    if (!s.schema.decl.add.hole || s.schema.specialized) return std::nullopt;
-    std::optional<TypedEffect> e = typedEffect(ctx, schema, lifted);
-    if (!e) return std::nullopt;
-    const std::string name = s.schema.name(ctx.domain);
-    const std::string type = ctx.domain.nameOf(ctx.domain.types[e->type].name);
-    ctx.trace("typed effect " + e->evidence);
-    std::vector<std::size_t> fitting;
-    for (std::size_t id : s.trials) {
-      const TrialRecord& r = ctx.log[id];
-      const model::ObjectIndex o = r.binding.at(e->param);  // kNone: an extension found none
-      if (o != model::kNone && ctx.domain.isSubtype(ctx.taskSet(r.task_set).objects.at(o).type, e->type))
-        fitting.push_back(id);
-    }
-    const std::string param = ctx.domain.nameOf(s.schema.decl.params[e->param].name);
-    std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, e->param, e->type);
-    if (!copy) return std::nullopt;
-    const std::uint32_t added = *copy;  // `s` dangles from here on
-    ctx.schemas[added].trials = std::move(fitting);
-    // Its situation may need a parameter of its own: the original's was learned from trials of
-    // every type (PutInside's second arm, from the two-arm puts of a bin, while PutInside_bin
-    // needs the surface the bin stands on).
-    ctx.schemas[added].schema.extensions = 0;
-    ctx.refinements.push_back({name, "specialized",
-                               name + "_" + type + " (" + param + ": " + type + ") adds " +
-                                   literalText(ctx.domain, ctx.schemas[added].schema.decl, lifted),
-                               e->evidence, ctx.cycle});
-    return requireAdd(ctx, added, lifted, needed, set);
-  }
-
-  std::size_t requireAdd(GroundingContext& ctx, std::uint32_t schema, const Literal& lifted,
-                         const GroundLiteral& needed, const model::TaskSet& set) {
-    if (std::optional<std::size_t> n = requireAddOfType(ctx, schema, lifted, needed, set)) return *n;
-    SchemaState& s = ctx.schemas[schema];
-    std::vector<Literal> required = s.required_add;
-    required.push_back(lifted);
-    std::string why;
-    std::optional<ActionModel> m;
-    if (s.schema.hasHoles()) {
-      m = inducedModel(ctx, schema, required, &why);
-    } else {
-      // A written model that lacks an effect its policy has: add it, if the trials agree.
-      const ActionModel* current = currentModel(ctx, schema);
-      if (!current) return 0;
-      Schema as_hole = s.schema;
-      as_hole.decl.add.hole = true;
-      InductionOptions opt;
-      opt.required_add = required;
-      opt.relevant = ctx.relevance();
-      Induction ind = induce(ctx.domain, as_hole, s.space, ctx.lifted(schema), opt);
-      if (!ind.model) return 0;
-      m = *current;
-      m->add = ind.model->add;
-      canonicalize(*m);
-      why = "planning needs " + ctx.domain.toString(needed, set);
-      ctx.refinements.push_back({s.schema.name(ctx.domain), "added add effect",
-                                 literalText(ctx.domain, s.schema.decl, lifted),
-                                 "a task needs " + ctx.domain.toString(needed, set) +
-                                     " and the policy made it true in its trials",
-                                 ctx.cycle});
-    }
-    if (!m) return 0;
-    // A model rejected before is not proposed: the literal is not required of the schema then,
-    // so that it is asked again once the evidence gives another model (a stale delete learned).
-    if (!ctx.propose(schema, *m, "planning needs " + ctx.domain.toString(needed, set))) return 0;
-    ctx.schemas[schema].required_add = required;
-    return 1;
-  }
-
-  // Tries the action without one precondition (identified by a ground literal of an instance).
-  std::size_t relax(GroundingContext& ctx, const PlanCheck& check, const plan::ActionInstance& a,
-                    const GroundLiteral& blocking, std::uint32_t task_set, std::size_t& budget) {
-    if (a.action >= check.action_schema.size()) return 0;
-    std::uint32_t schema = check.action_schema[a.action];
-    const ActionModel* current = currentModel(ctx, schema);
-    if (!current) return 0;
-    const model::TaskSet& set = ctx.taskSet(task_set);
-    for (const Literal& l : current->pre) {
-      std::optional<Atom> g = groundLiteral(l, a.args, ctx.domain, set);
-      if (g && *g == toAtom(blocking) && l.negated == blocking.negated)
-        return relaxLifted(ctx, schema, l, budget);
-    }
-    return 0;
-  }
-
-  // Whether the model without `pre` was tried already, or rejected in verification.
-  bool relaxationTried(const GroundingContext& ctx, std::uint32_t schema, const ActionModel& model,
-                       const Literal& pre) const {
-    const SchemaState& s = ctx.schemas[schema];
-    ActionModel relaxed = model;
-    erase(relaxed.pre, pre);
-    const std::string text = ctx.text(schema, relaxed);
-    return std::find(s.rejected.begin(), s.rejected.end(), text) != s.rejected.end() ||
-           std::find(s.relaxations.begin(), s.relaxations.end(), text) != s.relaxations.end();
-  }
-
-  // Trials from starts where `pre` is false and the rest of the precondition holds. Consistent
-  // enough: the precondition goes. Consistent only for some type of one parameter (placing on a
-  // table that is not clear works, on a cup that is not does not): a copy of the action narrowed
-  // to that type goes without it.
-  // `pre` is taken by value and `s` is not used after addSchema(): adding a schema reallocates
-  // ctx.schemas, and callers pass literals of the schema's own model.
-  std::size_t relaxLifted(GroundingContext& ctx, std::uint32_t schema, const Literal pre,
-                          std::size_t& budget) {
-    if (budget < kTargetedTrials) return 0;
-    SchemaState& s = ctx.schemas[schema];
-    const ActionModel* current = currentModel(ctx, schema);
-    if (!current) return 0;
-    if (relaxationTried(ctx, schema, *current, pre)) return 0;
-    const ActionModel unrelaxed = *current;
-    ActionModel relaxed = *current;
-    erase(relaxed.pre, pre);
-    std::string text = literalText(ctx.domain, s.schema.decl, pre);
-    std::string relaxed_text = ctx.text(schema, relaxed);
-    s.relaxations.push_back(relaxed_text);
-    std::vector<Literal> holds = relaxed.pre;
-    Literal opposite = pre;
-    opposite.negated = !opposite.negated;
-    holds.push_back(opposite);
-    StartQuery q = startsWhere(schema, 2 * kTargetedTrials, holds);
-    for (const model::Term& t : pre.args)
-      if (t.kind == model::Term::Kind::Param) q.balance_types.push_back(t.param);
-    std::vector<std::size_t> ids;
-    std::vector<JudgedTrial> judged;
-    std::size_t unchanged = 0;
-    spend(budget, probeRelaxation(ctx, q, relaxed, "relax " + text, ids, judged, unchanged));
-    std::size_t consistent = 0;
-    for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
-    const std::string name = s.schema.name(ctx.domain);
-    if (judged.size() >= kMinRelaxEvidence &&
-        double(consistent) >= ctx.options.min_success_rate * double(judged.size())) {
-      ctx.refinements.push_back({name, "dropped precondition", text,
-                                 name + " ended consistent in " + std::to_string(consistent) + "/" +
-                                     std::to_string(judged.size()) + " trials started where " + text +
-                                     " did not hold" +
-                                     (unchanged ? " (" + std::to_string(unchanged) +
-                                                      " more changed nothing)"
-                                                : ""),
-                                 ctx.cycle});
-      addStaleDeletes(ctx, schema, name, unrelaxed, relaxed, judged, pre);
-      ctx.schemas[schema].relaxed_away.push_back(pre);
-      return ctx.propose(schema, relaxed, "relaxed " + text) ? 1 : 0;
-    }
-    s.note = text + " is needed: consistent in " + std::to_string(consistent) + "/" +
-             std::to_string(judged.size()) + " trials without it";
-    if (std::size_t n = reinduceWithout(ctx, schema, pre, ids)) return n;
-    // A variant may have been added: `s` may dangle.
-    if (ctx.schemas[schema].schema.specialized) return 0;  // a copy of a copy: the situations multiply
-    std::optional<TypeSplit> split = splitType(ctx, schema, judged, ctx.options.min_success_rate);
-    // Too few trials of a type that looks like the situation to tell, one of its failures a
-    // policy that failed after its effects held (tables 2/3, box tops 0/3, the table's failure
-    // a retreat that had to flip the arm once the box stood there): more trials of that type
-    // decide. A failure short of the effects is evidence, and decides as it is.
-    std::optional<TypeSplit> near = split ? std::nullopt : splitType(ctx, schema, judged, 0.5);
-    auto failedAfterEffects = [&](const TypeSplit& t) {
-      for (const JudgedTrial& j : judged)
-        if (!j.verdict.consistent && !j.record->result.policy_succeeded && j.verdict.unmet.empty() &&
-            j.verdict.interrupted.empty() && j.verdict.effected &&
-            ctx.domain.isSubtype(
-                ctx.taskSet(j.record->task_set).objects.at(j.record->binding[t.param]).type, t.type))
-          return true;
-      return false;
-    };
-    if (near && near->trials < 2 * kTargetedTrials && budget >= kTargetedTrials &&
-        failedAfterEffects(*near)) {
-      StartQuery more = q;
-      more.balance_types.clear();
-      more.param_types.push_back({near->param, near->type});
-      const std::string type = ctx.domain.nameOf(ctx.domain.types[near->type].name);
-      spend(budget, probeRelaxation(ctx, more, relaxed, "relax " + text + " (" + type + ")", ids,
-                                    judged, unchanged));
-      split = splitType(ctx, schema, judged, ctx.options.min_success_rate);
-      consistent = 0;
-      for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
-    }
-    if (split) {
-      const SchemaState& here = ctx.schemas[schema];
-      const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
-      const std::string param = ctx.domain.nameOf(here.schema.decl.params[split->param].name);
-      std::vector<Literal> relaxed_away = here.relaxed_away;
-      relaxed_away.push_back(pre);
-      std::vector<JudgedTrial> of_type;
-      for (const JudgedTrial& j : judged)
-        if (ctx.domain.isSubtype(
-                ctx.taskSet(j.record->task_set).objects.at(j.record->binding[split->param]).type,
-                split->type))
-          of_type.push_back(j);
-      std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
-      if (!copy) {
-        // Split off for another precondition already (NavigateTo_fixture, without Clear(s2)):
-        // that copy is the one to try without this one too.
-        std::optional<std::uint32_t> existing = findSchema(ctx, name + "_" + type);
-        const ActionModel* theirs = existing ? currentModel(ctx, *existing) : nullptr;
-        if (!theirs || !contains(theirs->pre, pre)) return 0;
-        return relaxLifted(ctx, *existing, pre, budget);
-      }
-      const std::uint32_t added = *copy;  // `s` dangles from here on
-      ctx.schemas[added].relaxed_away = std::move(relaxed_away);
-      ctx.refinements.push_back(
-          {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
-           name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
-               "/" + std::to_string(split->trials) + " trials where " + param + " was a " + type +
-               " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
-               " trials overall",
-           ctx.cycle});
-      addStaleDeletes(ctx, schema, name + "_" + type, unrelaxed, relaxed, of_type, pre);
-      return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
-    }
-    return 0;
-  }
-
-  // Runs the query's trials of a relaxation and judges them against the relaxed model,
-  // appending their ids and the judged ones that count. A consistent trial where no effect
-  // happened says nothing either way (MoveTo to where the base already reaches, Place with an
-  // empty hand of an object already there): it is left out, or a place would learn to do
-  // without the object in its hand. Returns the trials run.
-  std::size_t probeRelaxation(GroundingContext& ctx, const StartQuery& q, const ActionModel& relaxed,
-                              const std::string& purpose, std::vector<std::size_t>& ids,
-                              std::vector<JudgedTrial>& judged, std::size_t& unchanged) {
-    const std::size_t before = ctx.schemas[q.schema].trials.size();
-    const std::size_t ran = probe(ctx, q, purpose);
-    const std::vector<std::size_t>& trials = ctx.schemas[q.schema].trials;
-    const std::vector<std::size_t> fresh(trials.begin() + static_cast<std::ptrdiff_t>(before), trials.end());
-    ids.insert(ids.end(), fresh.begin(), fresh.end());
-    const bool has_effects = !relaxed.add.empty() || !relaxed.del.empty();
-    for (JudgedTrial& j : judgeTrials(ctx, q.schema, relaxed, fresh)) {
-      if (!j.verdict.applicable) continue;
-      if (j.verdict.consistent && has_effects && !j.verdict.effected) {
-        ++unchanged;
-        continue;
-      }
-      judged.push_back(j);
-    }
-    return ran;
-  }
-
-  // What the relaxation's consistent trials made false that the relaxed model keeps believing
-  // it deletes: a grasp from a full hand drops what the hand held (Holding(r, _)). Only a
-  // belief the dropped precondition ruled out: one that no start where it held (judged by
-  // `unrelaxed`, among the schema's trials so far) could have had, over an object of the
-  // precondition. Others (a drive's reach of where it stood, for a drive relaxed of Clear(s2))
-  // are the verifier's and the refiner's, who see all the schema's evidence.
-  // `schema` ran the trials; `name` is the action that gets the deletes (it or its typed copy).
-  void addStaleDeletes(GroundingContext& ctx, std::uint32_t schema, const std::string& name,
-                       const ActionModel& unrelaxed, ActionModel& relaxed,
-                       const std::vector<JudgedTrial>& judged, const Literal& dropped_literal) {
-    const std::string dropped = literalText(ctx.domain, ctx.schemas[schema].schema.decl, dropped_literal);
-    const std::vector<JudgedTrial> before = judgeTrials(ctx, schema, unrelaxed, ctx.schemas[schema].trials);
-    auto protectedBy = [&](const Literal& pattern) {
-      for (const JudgedTrial& j : before) {
-        if (!j.verdict.applicable) continue;
-        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
-        std::vector<Atom> declared = groundClause(ctx.domain, set, relaxed.del, j.record->binding,
-                                                  j.record->result.start);
-        for (const Atom& a : j.record->result.start.atoms())
-          if (matches(pattern, a, j.record->binding, ctx.domain, set) &&
-              std::find(declared.begin(), declared.end(), a) == declared.end())
-            return false;
-      }
-      return true;
-    };
-    auto sharesObject = [&](const Literal& pattern) {
-      for (const model::Term& t : pattern.args)
-        for (const model::Term& d : dropped_literal.args)
-          if (t.kind == model::Term::Kind::Param && d.kind == model::Term::Kind::Param && t.param == d.param)
-            return true;
-      return false;
-    };
-    // A state that turned into another of the same objects (a cup no longer empty because it
-    // is half full) is an effect the model lacks, not a belief lost: a delete alone would hide
-    // it from the planning contexts that ask for the add.
-    auto turnedIntoAnother = [&](const Literal& pattern) {
-      for (const JudgedTrial& j : judged) {
-        if (!j.verdict.consistent) continue;
-        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
-        for (const Atom& gone : j.verdict.undeclared_deletes) {
-          if (!matches(pattern, gone, j.record->binding, ctx.domain, set)) continue;
-          for (const Atom& a : j.verdict.undeclared_adds)
-            if (a.args == gone.args && a.predicate != gone.predicate) return true;
-        }
-      }
-      return false;
-    };
-    for (const StaleBelief& b : staleBeliefs(ctx, schema, relaxed, judged)) {
-      if (!sharesObject(b.pattern) || !protectedBy(b.pattern) || turnedIntoAnother(b.pattern))
-        continue;
-      relaxed.del.push_back(b.pattern);
-      ctx.refinements.push_back(
-          {name, "added stale delete", literalText(ctx.domain, ctx.schemas[schema].schema.decl, b.pattern),
-           name + " made " + b.example + " false in " + std::to_string(b.deleted) + "/" +
-               std::to_string(b.opportunities) + " consistent trials started without " + dropped +
-               ", where it held at the start",
-           ctx.cycle});
-    }
-  }
-
-  // A precondition no plan can reach, and the policy did something else from starts without it
-  // (pour_into from a full source, where the model learned pouring from a half-full one): the
-  // model those trials support is another candidate. Only for holes; the written clauses stay.
-  // When the schema's model is verified, both are true of the policy in different situations
-  // (pouring into an empty cup half-fills it, into a half-full one fills it): the new model goes
-  // to a variant, a copy of the schema named after the precondition that sets its situation
-  // apart (proposeVariant), and the verified one stays.
-  std::size_t reinduceWithout(GroundingContext& ctx, std::uint32_t schema, const Literal& pre,
-                              const std::vector<std::size_t>& ids) {
-    SchemaState& s = ctx.schemas[schema];
-    if (!s.schema.decl.pre.hole || !s.schema.decl.add.hole) return 0;
-    std::vector<LiftedTrial> without;
-    for (LiftedTrial& t : ctx.lifted(schema))
-      if (std::find(ids.begin(), ids.end(), t.record->id) != ids.end()) without.push_back(std::move(t));
-    InductionOptions opt;
-    opt.relevant = ctx.relevance();
-    Induction ind = induce(ctx.domain, s.schema, s.space, without, opt);
-    if (!ind.model || contains(ind.model->pre, pre)) return 0;
-    // Only another effect makes it another candidate: the same adds under other preconditions
-    // (a grasp from where the blocked instance wanted it) would just replace a better model.
-    const ActionModel* current = currentModel(ctx, schema);
-    if (current && std::all_of(ind.model->add.begin(), ind.model->add.end(),
-                               [&](const Literal& a) { return contains(current->add, a); }))
-      return 0;
-    ActionModel m = withoutImpliedPreconditions(ctx, schema, *ind.model);
-    canonicalize(m);
-    const std::string text = literalText(ctx.domain, s.schema.decl, pre);
-    const std::string why =
-        "induced from " + std::to_string(ind.focus.size()) + " trials started without " + text;
-    ctx.trace("reinduce " + s.schema.name(ctx.domain) + " without " + text + ": " + ctx.text(schema, m));
-    if (!s.verified) {
-      // A candidate that planning asked for, still to be verified, gives way only if the tasks
-      // lose nothing: the pour from a full jug that a half-full cup needs is not replaced by
-      // the pour from a half-full one, which no task can start, nor the put into an open oven
-      // by the put onto a closed one when that plans no more. (One read off the first trials
-      // gives way, and its other modes are found in turn.)
-      if (s.candidate && !s.required_add.empty()) {
-        const bool adds_required = std::all_of(s.required_add.begin(), s.required_add.end(),
-                                               [&](const Literal& l) { return contains(m.add, l); });
-        const std::size_t with_candidate = planAll(ctx, ModelSet::WithCandidates).solved;
-        std::optional<ActionModel> kept = ctx.schemas[schema].candidate;
-        ctx.schemas[schema].candidate = m;
-        const std::size_t with_new = planAll(ctx, ModelSet::WithCandidates).solved;
-        ctx.schemas[schema].candidate = std::move(kept);
-        if (with_new < with_candidate || (with_new == with_candidate && !adds_required)) {
-          ctx.trace("reinduce " + ctx.schemas[schema].schema.name(ctx.domain) +
-                    ": kept the candidate, " + std::to_string(with_candidate) + " tasks plan with it and " +
-                    std::to_string(with_new) + " with the model induced without " + text);
-          // Both may be true of the policy in different situations (filling a half-full cup
-          // after half-filling an empty one): the new model goes to a variant.
-          if (s.schema.specialized) return 0;
-          const ActionModel kept_model = *ctx.schemas[schema].candidate;
-          return proposeVariant(ctx, schema, m, why, kept_model, "candidate");
-        }
-      }
-      return ctx.propose(schema, m, why) ? 1 : 0;
-    }
-    if (s.schema.specialized) return 0;  // a variant of a variant: the situations multiply
-    const ActionModel verified_model = s.verified->model;
-    return proposeVariant(ctx, schema, m, why, verified_model, "verified model");
-  }
-
-  // A copy of the schema for a model of another situation, named after the first precondition
-  // literal that the schema's verified model does not have (PourInto_IsHalfFull).
-  // `verified` is the model the schema keeps (`kept_as` says which: its verified model, or the
-  // candidate still to be verified); taken by value, as adding the variant moves ctx.schemas.
-  std::size_t proposeVariant(GroundingContext& ctx, std::uint32_t schema, const ActionModel& m,
-                             const std::string& why, const ActionModel verified,
-                             const std::string& kept_as) {
-    const SchemaState& s = ctx.schemas[schema];
-    const std::string name = s.schema.name(ctx.domain);
-    // The literal named: one the kept model makes true or false (the other way round of a
-    // toggle is where the switch is off, not where the device is clear), then a positive one.
-    auto rank = [&](const Literal& l) {
-      Literal positive = l;
-      positive.negated = false;
-      const bool changed = contains(verified.add, positive) || contains(verified.del, positive);
-      return (changed ? 2 : 0) + (l.negated ? 0 : 1);
-    };
-    std::optional<Literal> distinct;
-    for (const Literal& l : m.pre)
-      if (!contains(verified.pre, l) && (!distinct || rank(l) > rank(*distinct))) distinct = l;
-    if (!distinct) return 0;
-    // Named after the literal's predicate, and its parameters too when another variant has that
-    // name (PourInto_IsHalfFull from a half-full source, PourInto_IsHalfFull_dst into a half-full
-    // cup).
-    auto taken = [&](const std::string& candidate) {
-      return std::any_of(ctx.schemas.begin(), ctx.schemas.end(), [&](const SchemaState& other) {
-        return other.schema.name(ctx.domain) == candidate;
+  const std::optional<std::size_t> index = indexOf(s.space, o.lifted);
+  if (!index || s.schema.decl.policies.empty()) return true;
+  if (budget < kTargetedTrials / 2 || ctx.stopRequested()) return false;
+  for (const LiftedTrial& t : ctx.lifted(o.schema)) {
+    if (!t.ran() || t.start[*index] || !t.end[*index]) continue;
+    const TrialRecord& achieved = *t.record;
+    auto names = [&](const Atom& a) {
+      return std::any_of(a.args.begin(), a.args.end(), [&](ObjectIndex x) {
+        return std::find(achieved.binding.begin(), achieved.binding.end(), x) != achieved.binding.end();
       });
     };
-    std::string variant_name = name + "_" + (distinct->negated ? "not" : "") +
-                               ctx.domain.nameOf(ctx.domain.predicates[distinct->predicate].name);
-    if (taken(variant_name))
-      for (const model::Term& t : distinct->args)
-        if (t.kind == model::Term::Kind::Param)
-          variant_name += "_" + ctx.domain.nameOf(s.schema.decl.params[t.param].name);
-    if (taken(variant_name)) return 0;
-    Schema variant = s.schema;
-    variant.decl.name = ctx.domain.symbols.intern(variant_name);
-    variant.source = model::kNone;
-    variant.specialized = true;
-    const std::string verified_text = ctx.text(schema, verified);
-    const std::string text = literalText(ctx.domain, s.schema.decl, *distinct);
-    std::uint32_t added = ctx.addSchema(std::move(variant));  // `s` dangles from here on
-    ctx.sampler.inherit(schema, added);
-    ctx.refinements.push_back({name, "added variant", variant_name + " (pre " + text + ")",
-                               why + "; " + name + " keeps its " + kept_as + " (" + verified_text + ")",
-                               ctx.cycle});
-    return ctx.propose(added, m, why) ? 1 : 0;
+    TrialPlan p;
+    p.schema = o.schema;
+    p.task_set = achieved.task_set;
+    p.binding = achieved.binding;
+    p.policy = achieved.policy;
+    p.hyperparameters = achieved.hyperparameters;
+    for (const Atom& a : achieved.result.start.atoms())
+      if (names(a)) p.start.push_back(GroundLiteral{a.predicate, a.args, false, {}});
+    // The others are random: the effect itself must stay false at the start.
+    const model::TaskSet& achieved_set = ctx.taskSet(achieved.task_set);
+    if (std::optional<Atom> effect = groundLiteral(o.lifted, t.binding, ctx.domain, achieved_set))
+      p.start.push_back(GroundLiteral{effect->predicate, effect->args, true, {}});
+    p.purpose = "replicate trial " + std::to_string(achieved.id) + " for " +
+                ctx.domain.toString(needed, set);
+    spend(budget, ctx.run(std::vector<TrialPlan>(kTargetedTrials / 2, p)).size());
+    break;
   }
+  return true;
+}
 
-  std::optional<std::uint32_t> findSchema(const GroundingContext& ctx, const std::string& name) const {
-    for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i)
-      if (ctx.schemas[i].schema.name(ctx.domain) == name) return i;
-    return std::nullopt;
+// Some schema should add `needed`.
+std::size_t ContextualProposer::seekAchiever(GroundingContext& ctx, std::uint32_t task_set,
+                                             const GroundLiteral& needed, std::size_t& budget) {
+  const model::TaskSet& set = ctx.taskSet(task_set);
+  std::vector<Option> options;
+  for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
+    const SchemaState& s = ctx.schemas[i];
+    if (s.infeasible) continue;
+    for (const Literal& l : s.space.literals) {
+      if (l.predicate != needed.predicate) continue;
+      if (auto partial = partialBinding(ctx, set, s.schema.decl, l, needed))
+        options.push_back({i, l, *partial});
+    }
   }
-
-  // A copy of the schema whose parameter takes only a narrower type (Place_place, PutInside_bin),
-  // with the hyperparameter search where the original's is. Returns its index; references into
-  // ctx.schemas stay valid, but the caller's view of the original must not be used for the copy.
-  // nullopt when a schema of that name exists already (split once for one literal, a schema can
-  // be split for another by the same type: two PlaceOn_block would make the grounded .btg fail).
-  std::optional<std::uint32_t> addTypedCopy(GroundingContext& ctx, std::uint32_t schema,
-                                            std::uint32_t param, model::TypeId type) {
-    const std::string name = ctx.schemas[schema].schema.name(ctx.domain) + "_" +
-                             ctx.domain.nameOf(ctx.domain.types[type].name);
-    for (const SchemaState& other : ctx.schemas)
-      if (other.schema.name(ctx.domain) == name) return std::nullopt;
-    Schema narrowed = ctx.schemas[schema].schema;
-    narrowed.decl.params[param].type.object_type = type;
-    narrowed.decl.name = ctx.domain.symbols.intern(name);
-    narrowed.source = model::kNone;
-    narrowed.specialized = true;
-    std::uint32_t added = ctx.addSchema(std::move(narrowed));
-    ctx.sampler.inherit(schema, added);
-    return added;
+  // A model adds it already: the literal is not missing an achiever, the achiever is blocked
+  // (relaxation and the what-if questions are for that).
+  for (const Option& o : options)
+    if (const ActionModel* m = currentModel(ctx, o.schema))
+      if (contains(m->add, o.lifted)) return 0;
+  // First a schema whose trials already made the literal true.
+  for (const Option& o : options) {
+    SchemaState& s = ctx.schemas[o.schema];
+    if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
+    std::optional<std::size_t> index = indexOf(s.space, o.lifted);
+    bool seen = false;
+    for (const LiftedTrial& t : ctx.lifted(o.schema))
+      seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+    if (!seen) continue;
+    if (!enoughOfType(ctx, o, needed, set, budget)) return 0;  // more next cycle
+    if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
   }
-
-  // A parameter and a narrower type under which the trials were consistent often enough to
-  // verify a model (at least two of them); the type with the most consistent trials wins.
-  struct TypeSplit {
-    std::uint32_t param = 0;
-    model::TypeId type = model::kNone;
-    std::size_t consistent = 0, trials = 0;  // of the judged trials binding a `type` to `param`
+  // Then a verified action that consumes it, which may be a toggle (press_switch switches off
+  // what is on): started where it is false, its policy may make it true, in another situation.
+  for (const Option& o : options) {
+    if (budget < kTargetedTrials || ctx.stopRequested()) break;
+    const SchemaState& s = ctx.schemas[o.schema];
+    if (s.verified && s.schema.decl.pre.hole && contains(s.verified->model.pre, o.lifted) &&
+        contains(s.verified->model.del, o.lifted))
+      if (std::size_t n = toggledBack(ctx, o.schema, o.lifted, o.partial, needed, set, budget))
+        return n;
+  }
+  // Then experiments: the first few candidate schemas from starts where the literal is false,
+  // those tried for it in vain the fewest times first (the pie after the chicken leg would
+  // repeat the same experiments on the same schemas; the schemas after them get their turn).
+  auto inVain = [&](const Option& o) {
+    const std::vector<Literal>& v = ctx.schemas[o.schema].sought_in_vain;
+    return std::count_if(v.begin(), v.end(), [&](const Literal& l) { return sameLiteral(l, o.lifted); });
   };
-  std::optional<TypeSplit> splitType(const GroundingContext& ctx, std::uint32_t schema,
-                                     const std::vector<JudgedTrial>& judged, double rate) const {
-    const model::ActionSchema& decl = ctx.schemas[schema].schema.decl;
-    for (std::uint32_t p = 0; p < decl.params.size(); ++p) {
-      const model::TypeId declared = decl.params[p].type.object_type;
-      std::set<model::TypeId> candidates;
-      for (const JudgedTrial& j : judged) {
-        if (!j.verdict.consistent) continue;
-        const model::TaskSet& set = ctx.taskSet(j.record->task_set);
-        for (model::TypeId t = set.objects.at(j.record->binding[p]).type; t != model::kNone;
-             t = ctx.domain.types[t].parent)
-          if (t != declared && ctx.domain.isSubtype(t, declared)) candidates.insert(t);
+  std::stable_sort(options.begin(), options.end(),
+                   [&](const Option& a, const Option& b) { return inVain(a) < inVain(b); });
+  std::size_t proposed = 0, tried = 0;
+  for (const Option& o : options) {
+    if (budget < kTargetedTrials || ctx.stopRequested() || tried >= 2) break;
+    SchemaState& s = ctx.schemas[o.schema];
+    if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
+    // An action whose precondition requires the literal is not what adds it; one whose model
+    // adds it already is not what is missing (the failure is elsewhere).
+    if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, o.lifted)) continue;
+    if (const ActionModel* m = currentModel(ctx, o.schema))
+      if (contains(m->pre, o.lifted) || contains(m->add, o.lifted)) continue;
+    ++tried;
+    bool seen = false, cut_short = false;
+    for (const std::vector<Literal>& holds : experimentStarts(ctx, o.schema, o.lifted)) {
+      if (budget < kTargetedTrials / 2 || ctx.stopRequested()) {
+        cut_short = true;
+        break;
       }
-      std::optional<TypeSplit> best;
-      for (model::TypeId t : candidates) {
-        std::size_t ok = 0, of_type = 0;
-        for (const JudgedTrial& j : judged) {
-          const model::TaskSet& set = ctx.taskSet(j.record->task_set);
-          if (!ctx.domain.isSubtype(set.objects.at(j.record->binding[p]).type, t)) continue;
-          ++of_type;
-          ok += j.verdict.consistent;
-        }
-        // The rate a model must reach to be verified, not every trial: in the physics one arrival
-        // timeout among the table's trials is noise, not evidence against the type. And a
-        // contrast: fewer than half of the other types' trials consistent (a grasp without an
-        // empty hand, 3/4 from blocks and 2/4 from the table, is no type's situation).
-        const std::size_t others = judged.size() - of_type;
-        std::size_t others_ok = 0;
-        for (const JudgedTrial& j : judged)
-          others_ok += j.verdict.consistent ? 1 : 0;
-        others_ok -= ok;
-        if (ok >= 2 && double(ok) >= rate * double(of_type) &&
-            2 * others_ok < others && (!best || ok > best->consistent))
-          best = TypeSplit{p, t, ok, of_type};
-      }
-      if (best) return best;
+      StartQuery q =
+          startsWhere(o.schema, holds.size() > 1 ? kTargetedTrials / 2 : kTargetedTrials, holds);
+      q.partial = o.partial;
+      // The situations other actions created first: a pour for IsHalfFull(cup) needs the milk
+      // in the hand, which only the end of a Pick trial has (in the physics, random starts
+      // with an object in the hand are rare).
+      q.created_first = true;
+      spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
+      std::optional<std::size_t> index = indexOf(ctx.schemas[o.schema].space, o.lifted);
+      for (const LiftedTrial& t : ctx.lifted(o.schema))
+        seen = seen || (index && t.ran() && !t.start[*index] && t.end[*index]);
+      if (seen) break;
     }
-    return std::nullopt;
+    if (!seen && !cut_short) ctx.schemas[o.schema].sought_in_vain.push_back(o.lifted);
+    if (seen && !enoughOfType(ctx, o, needed, set, budget)) break;  // more next cycle
+    if (seen && (proposed = requireAdd(ctx, o.schema, o.lifted, needed, set))) break;
   }
+  return proposed;
+}
 
-  // Preconditions nothing can make true: false somewhere initially and added by no model. When
-  // the planning context says nothing more specific, each is a candidate for relaxation.
-  std::size_t relaxDeadPreconditions(GroundingContext& ctx, std::size_t& budget) {
-    std::size_t proposed = 0;
-    for (std::uint32_t i = 0; i < ctx.schemas.size() && budget >= kTargetedTrials; ++i) {
-      const ActionModel* m = currentModel(ctx, i);
-      if (!m || ctx.schemas[i].schema.specialized) continue;
-      const std::vector<Literal> pre = m->pre;  // relaxLifted may add schemas: `m` can dangle
-      for (const Literal& l : pre) {
-        if (l.negated) continue;
-        bool added = false;
-        for (std::uint32_t j = 0; j < ctx.schemas.size() && !added; ++j)
-          if (const ActionModel* other = currentModel(ctx, j))
-            for (const Literal& a : other->add) added = added || a.predicate == l.predicate;
-        if (added) continue;
-        proposed += relaxLifted(ctx, i, l, budget);
-        if (proposed) return proposed;
-      }
+// The model of the schema's trials started where `consumed` was false (experiments first when
+// none of them made it true), when that model adds something else: the other way round of a
+// toggle, a variant of the verified schema (reinduceWithout, proposeVariant).
+std::size_t ContextualProposer::toggledBack(GroundingContext& ctx, std::uint32_t schema,
+                                            const Literal& consumed,
+                                            const std::vector<ObjectIndex>& partial,
+                                            const GroundLiteral& needed, const model::TaskSet& set,
+                                            std::size_t& budget) {
+  const std::optional<std::size_t> index = indexOf(ctx.schemas[schema].space, consumed);
+  if (!index) return 0;
+  auto without = [&](bool* made_true) {
+    std::vector<std::size_t> ids;
+    for (const LiftedTrial& t : ctx.lifted(schema)) {
+      if (!t.record->result.realized || t.start[*index]) continue;
+      ids.push_back(t.record->id);
+      if (t.ran() && t.end[*index]) *made_true = true;
     }
-    return proposed;
+    return ids;
+  };
+  bool made_true = false;
+  std::vector<std::size_t> ids = without(&made_true);
+  if (!made_true) {
+    std::vector<model::Literal>& probed = ctx.schemas[schema].toggle_probed;
+    if (budget < kTargetedTrials || contains(probed, consumed)) return 0;
+    probed.push_back(consumed);
+    StartQuery q = startsWhere(schema, kTargetedTrials, experimentStarts(ctx, schema, consumed).front());
+    q.partial = partial;
+    q.created_first = true;
+    spend(budget, probe(ctx, q, "achieve " + ctx.domain.toString(needed, set)));
+    ids = without(&made_true);
+    if (!made_true) return 0;
   }
+  return reinduceWithout(ctx, schema, consumed, ids);
+}
 
-  std::size_t useContext(GroundingContext& ctx, const PlanCheck& check, const FailedTask& f,
-                         std::size_t& budget) {
-    std::size_t proposed = 0;
-    std::vector<GroundLiteral> needed;
-    for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
-    for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);
-    for (const GroundLiteral& g : f.context.impossible_goals) needed.push_back(g);
-    for (const GroundLiteral& g : needed) {
-      if (g.negated) continue;
-      proposed += seekAchiever(ctx, f.task_set, g, budget);
-    }
-    for (const plan::MissingAchiever& m : f.context.missing_achievers)
-      for (const plan::BlockedAchiever& b : m.blocked_achievers)
-        proposed += relax(ctx, check, b.action, b.blocking, f.task_set, budget);
-    for (const plan::UnreachablePrecondition& u : f.context.unreachable_preconditions)
-      proposed += relax(ctx, check, u.action, u.literal, f.task_set, budget);
-    // The closest frontier conditions: what they lack initially is either added by no action
-    // (seek an achiever) or a precondition of the next action towards the goal that perhaps is
-    // not needed (try that action without it).
-    if (proposed == 0)
-      for (const plan::FrontierCondition& c : f.context.closest) {
-        for (const GroundLiteral& g : c.unmet) {
-          if (!c.then.empty()) proposed += relax(ctx, check, c.then.front(), g, f.task_set, budget);
-          if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget);
-        }
-        if (proposed > 0 || budget < kTargetedTrials) break;
-      }
-    if (proposed == 0) proposed += relaxWhatIf(ctx, check, budget, 1);
-    if (proposed == 0) proposed += relaxDeadPreconditions(ctx, budget);
-    return proposed;
+// Where to try whether a schema's policy makes `wanted` true: starts where it is false and the
+// precondition holds (as written, or as the current model has it), then the same with one
+// precondition the action does not consume turned around, since another situation may be what
+// makes the policy achieve it (put_inside puts a book into an open cabinet, onto a closed one).
+std::vector<std::vector<Literal>> ContextualProposer::experimentStarts(
+    const GroundingContext& ctx, std::uint32_t schema, const Literal& wanted) const {
+  const SchemaState& s = ctx.schemas[schema];
+  Literal absent = wanted;
+  absent.negated = true;
+  std::vector<Literal> pre;
+  if (!s.schema.decl.pre.hole) pre = s.schema.given().pre;
+  else if (const ActionModel* m = currentModel(ctx, schema)) pre = m->pre;
+  pre.erase(std::remove_if(pre.begin(), pre.end(),
+                           [&](const Literal& l) { return l.predicate == wanted.predicate; }),
+            pre.end());
+  std::vector<std::vector<Literal>> out;
+  std::vector<Literal> base{absent};
+  base.insert(base.end(), pre.begin(), pre.end());
+  out.push_back(base);
+  if (!s.schema.decl.pre.hole) return out;
+  const ActionModel* m = currentModel(ctx, schema);
+  for (std::size_t i = 0; i < pre.size(); ++i) {
+    if (pre[i].negated || (m && contains(m->del, pre[i]))) continue;
+    std::vector<Literal> flipped = base;
+    flipped[i + 1].negated = true;
+    out.push_back(std::move(flipped));
   }
+  return out;
+}
 
-  // The contexts name no single culprit when the preconditions are each reachable but not in the
-  // order a plan needs them (a base that only drives with an empty hand cannot carry anything
-  // anywhere). Ask the planner instead: the precondition whose removal plans the most tasks more
-  // is tried without, from starts where it is false. Preconditions an action consumes (del) and
-  // literals the user wrote stay.
-  std::size_t relaxWhatIf(GroundingContext& ctx, const PlanCheck& check, std::size_t& budget,
-                          std::size_t attempts) {
-    if (budget < 2 * kTargetedTrials || !check.domain) return 0;
-    struct Candidate {
-      std::uint32_t schema;
-      Literal literal;
-      std::size_t solved, rank;
-    };
-    std::vector<Candidate> candidates;
-    for (std::size_t k = 0; k < check.action_schema.size(); ++k) {
-      const std::uint32_t schema = check.action_schema[k];
-      const SchemaState& s = ctx.schemas[schema];
-      if (!s.schema.decl.pre.hole) continue;
-      const ActionModel* current = currentModel(ctx, schema);
-      if (!current) continue;
-      for (const Literal& l : current->pre) {
-        if (relaxationTried(ctx, schema, *current, l)) continue;
-        // Asked once per round: every failed task of the round asks the same question.
-        const std::string question = std::to_string(k) + " " + literalText(ctx.domain, s.schema.decl, l);
-        auto known = what_if_solved_.find(question);
-        if (known == what_if_solved_.end()) {
-          model::Domain what_if = *check.domain;
-          erase(what_if.actions[k].pre.literals, l);
-          known = what_if_solved_.emplace(question, check.solved + tasksSolved(what_if, &check.failed)).first;
-        }
-        const std::size_t solved = known->second;
-        // Of as many tasks, a literal the action does not consume first: a grasp needs the empty
-        // hand it fills, while a door need not find the oven on that opening switches off.
-        const std::size_t rank = 2 * solved + (contains(current->del, l) ? 0 : 1);
-        if (solved > check.solved) candidates.push_back({schema, l, solved, rank});
-      }
-    }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.rank > b.rank; });
-    // The best answer may be a literal the action needs (a grasp without reach "plans" every
-    // task): its trials say so. A failed task's contexts try the best answer only, so that the
-    // others' contexts keep their budget; when the round proposed nothing, the next answers are
-    // tried while the budget lasts.
-    for (const Candidate& c : candidates) {
-      if (budget < kTargetedTrials || attempts == 0) return 0;
-      const model::ActionSchema& decl = ctx.schemas[c.schema].schema.decl;
-      const ActionModel* current = currentModel(ctx, c.schema);
-      if (!current || !contains(current->pre, c.literal) ||
-          relaxationTried(ctx, c.schema, *current, c.literal))
-        continue;  // changed by an earlier relaxation of this round
-      ctx.trace("what-if: without " + literalText(ctx.domain, decl, c.literal) + " in " +
-                ctx.schemas[c.schema].schema.name(ctx.domain) + ", " + std::to_string(c.solved) +
-                " tasks plan (now " + std::to_string(check.solved) + ")");
-      --attempts;
-      if (std::size_t n = relaxLifted(ctx, c.schema, c.literal, budget)) return n;
-    }
-    if (candidates.empty()) ctx.trace("what-if: no precondition's removal plans more tasks");
-    return 0;
+// The effect a task needs belongs to a narrower type of one of its parameters (typedEffect):
+// the copy of the schema with that type is asked to add it, starting from the trials that fit
+// it; the schema keeps what it does elsewhere. nullopt: not such an effect (or the schema is a
+// copy already, its add clause was written, or a copy of that name exists).
+std::optional<std::size_t> ContextualProposer::requireAddOfType(GroundingContext& ctx,
+                                                                std::uint32_t schema,
+                                                                const Literal& lifted,
+                                                                const GroundLiteral& needed,
+                                                                const model::TaskSet& set) {
+  const SchemaState& s = ctx.schemas[schema];
+  if (!s.schema.decl.add.hole || s.schema.specialized) return std::nullopt;
+  std::optional<TypedEffect> e = typedEffect(ctx, schema, lifted);
+  if (!e) return std::nullopt;
+  const std::string name = s.schema.name(ctx.domain);
+  const std::string type = ctx.domain.nameOf(ctx.domain.types[e->type].name);
+  ctx.trace("typed effect " + e->evidence);
+  std::vector<std::size_t> fitting;
+  for (std::size_t id : s.trials) {
+    const TrialRecord& r = ctx.log[id];
+    const model::ObjectIndex o = r.binding.at(e->param);  // kNone: an extension found none
+    if (o != model::kNone && ctx.domain.isSubtype(ctx.taskSet(r.task_set).objects.at(o).type, e->type))
+      fitting.push_back(id);
   }
+  const std::string param = ctx.domain.nameOf(s.schema.decl.params[e->param].name);
+  std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, e->param, e->type);
+  if (!copy) return std::nullopt;
+  const std::uint32_t added = *copy;  // `s` dangles from here on
+  ctx.schemas[added].trials = std::move(fitting);
+  // Its situation may need a parameter of its own: the original's was learned from trials of
+  // every type (PutInside's second arm, from the two-arm puts of a bin, while PutInside_bin
+  // needs the surface the bin stands on).
+  ctx.schemas[added].schema.extensions = 0;
+  ctx.refinements.push_back({name, "specialized",
+                             name + "_" + type + " (" + param + ": " + type + ") adds " +
+                                 literalText(ctx.domain, ctx.schemas[added].schema.decl, lifted),
+                             e->evidence, ctx.cycle});
+  return requireAdd(ctx, added, lifted, needed, set);
+}
 
-  // What-if answers of the current round: tasks that plan with action k (of the round's planning
-  // domain) without the precondition named.
-  std::map<std::string, std::size_t> what_if_solved_;
-};
+std::size_t ContextualProposer::requireAdd(GroundingContext& ctx, std::uint32_t schema,
+                                           const Literal& lifted, const GroundLiteral& needed,
+                                           const model::TaskSet& set) {
+  if (std::optional<std::size_t> n = requireAddOfType(ctx, schema, lifted, needed, set)) return *n;
+  SchemaState& s = ctx.schemas[schema];
+  std::vector<Literal> required = s.required_add;
+  required.push_back(lifted);
+  std::string why;
+  std::optional<ActionModel> m;
+  if (s.schema.hasHoles()) {
+    m = inducedModel(ctx, schema, required, &why);
+  } else {
+    // A written model that lacks an effect its policy has: add it, if the trials agree.
+    const ActionModel* current = currentModel(ctx, schema);
+    if (!current) return 0;
+    Schema as_hole = s.schema;
+    as_hole.decl.add.hole = true;
+    InductionOptions opt;
+    opt.required_add = required;
+    opt.relevant = ctx.relevance();
+    Induction ind = induce(ctx.domain, as_hole, s.space, ctx.lifted(schema), opt);
+    if (!ind.model) return 0;
+    m = *current;
+    m->add = ind.model->add;
+    canonicalize(*m);
+    why = "planning needs " + ctx.domain.toString(needed, set);
+    ctx.refinements.push_back({s.schema.name(ctx.domain), "added add effect",
+                               literalText(ctx.domain, s.schema.decl, lifted),
+                               "a task needs " + ctx.domain.toString(needed, set) +
+                                   " and the policy made it true in its trials",
+                               ctx.cycle});
+  }
+  if (!m) return 0;
+  // A model rejected before is not proposed: the literal is not required of the schema then,
+  // so that it is asked again once the evidence gives another model (a stale delete learned).
+  if (!ctx.propose(schema, *m, "planning needs " + ctx.domain.toString(needed, set))) return 0;
+  ctx.schemas[schema].required_add = required;
+  return 1;
+}
 
-}  // namespace
+std::size_t ContextualProposer::useContext(GroundingContext& ctx, const PlanCheck& check,
+                                           const FailedTask& f, std::size_t& budget) {
+  std::size_t proposed = 0;
+  std::vector<GroundLiteral> needed;
+  for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
+  for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);
+  for (const GroundLiteral& g : f.context.impossible_goals) needed.push_back(g);
+  for (const GroundLiteral& g : needed) {
+    if (g.negated) continue;
+    proposed += seekAchiever(ctx, f.task_set, g, budget);
+  }
+  for (const plan::MissingAchiever& m : f.context.missing_achievers)
+    for (const plan::BlockedAchiever& b : m.blocked_achievers)
+      proposed += relax(ctx, check, b.action, b.blocking, f.task_set, budget);
+  for (const plan::UnreachablePrecondition& u : f.context.unreachable_preconditions)
+    proposed += relax(ctx, check, u.action, u.literal, f.task_set, budget);
+  // The closest frontier conditions: what they lack initially is either added by no action
+  // (seek an achiever) or a precondition of the next action towards the goal that perhaps is
+  // not needed (try that action without it).
+  if (proposed == 0)
+    for (const plan::FrontierCondition& c : f.context.closest) {
+      for (const GroundLiteral& g : c.unmet) {
+        if (!c.then.empty()) proposed += relax(ctx, check, c.then.front(), g, f.task_set, budget);
+        if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget);
+      }
+      if (proposed > 0 || budget < kTargetedTrials) break;
+    }
+  if (proposed == 0) proposed += relaxWhatIf(ctx, check, budget, 1);
+  if (proposed == 0) proposed += relaxDeadPreconditions(ctx, budget);
+  return proposed;
+}
+
+}  // namespace btgc::ground::detail
+
+namespace btgc::ground {
 
 std::unique_ptr<ModelProposer> makeContextualProposer() {
-  return std::make_unique<ContextualProposer>();
+  return std::make_unique<detail::ContextualProposer>();
 }
 
 }  // namespace btgc::ground

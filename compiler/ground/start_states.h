@@ -37,7 +37,7 @@ struct StartQuery {
   bool created_first = false;
   // Parameters whose objects' types the starts spread over (tables and cups as the surface of a
   // place) before anything else but the situations tried: for a relaxation, whose verdict may
-  // hold for one type only (splitType in contextual_proposer.cpp needs trials of each).
+  // hold for one type only (splitType in contextual_relaxation.cpp needs trials of each).
   std::vector<std::uint32_t> balance_types;
   // Parameters whose objects must be of a narrower type (the tables among a place's surfaces,
   // when a relaxation held for them in too few trials to decide).
