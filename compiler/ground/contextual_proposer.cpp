@@ -19,6 +19,7 @@
 // after trials without it) is in contextual_relaxation.cpp.
 #include <algorithm>
 #include <limits>
+#include <set>
 
 #include "compiler/ground/completeness.h"
 #include "compiler/ground/contextual_proposer_impl.h"
@@ -231,9 +232,9 @@ bool ContextualProposer::enoughOfType(GroundingContext& ctx, const Option& o,
   return true;
 }
 
-// Some schema should add `needed`.
 std::size_t ContextualProposer::seekAchiever(GroundingContext& ctx, std::uint32_t task_set,
-                                             const GroundLiteral& needed, std::size_t& budget) {
+                                             const GroundLiteral& needed, std::size_t& budget,
+                                             bool unmodelled_only) {
   const model::TaskSet& set = ctx.taskSet(task_set);
   std::vector<Option> options;
   for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i) {
@@ -245,13 +246,29 @@ std::size_t ContextualProposer::seekAchiever(GroundingContext& ctx, std::uint32_
         options.push_back({i, l, *partial});
     }
   }
-  // A model adds it already: the literal is not missing an achiever, the achiever is blocked
-  // (relaxation and the what-if questions are for that).
+  auto adds = [&](const Option& o) {
+    const ActionModel* m = currentModel(ctx, o.schema);
+    return m && contains(m->add, o.lifted);
+  };
+  std::set<std::uint32_t> adding;
   for (const Option& o : options)
-    if (const ActionModel* m = currentModel(ctx, o.schema))
-      if (contains(m->add, o.lifted)) return 0;
-  // First a schema whose trials already made the literal true.
+    if (adds(o)) adding.insert(o.schema);
+  if (unmodelled_only && adding.empty()) return 0;
+  // A variant of the schema (a copy with the same parameters) may add it there already.
+  auto addedAsElsewhere = [&](const Option& o) {
+    const std::string text = literalText(ctx.domain, ctx.schemas[o.schema].schema.decl, o.lifted);
+    return std::any_of(options.begin(), options.end(), [&](const Option& other) {
+      return adds(other) &&
+             literalText(ctx.domain, ctx.schemas[other.schema].schema.decl, other.lifted) == text;
+    });
+  };
+  // A schema whose trials already made the literal true. When a model adds it already, the
+  // literal is not missing an achiever, the achiever is blocked (relaxation and the what-if
+  // questions are for that) — unless that schema's trials made it true through another of its
+  // parameters, an effect its model lacks: a pour half fills the cup it pours into as well as
+  // the carton it pours from, and a model learned from pours into full cups knows the carton only.
   for (const Option& o : options) {
+    if (!adding.empty() && (!adding.count(o.schema) || addedAsElsewhere(o))) continue;
     SchemaState& s = ctx.schemas[o.schema];
     if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
     std::optional<std::size_t> index = indexOf(s.space, o.lifted);
@@ -262,6 +279,7 @@ std::size_t ContextualProposer::seekAchiever(GroundingContext& ctx, std::uint32_
     if (!enoughOfType(ctx, o, needed, set, budget)) return 0;  // more next cycle
     if (std::size_t n = requireAdd(ctx, o.schema, o.lifted, needed, set)) return n;
   }
+  if (!adding.empty()) return 0;
   // Then a verified action that consumes it, which may be a toggle (press_switch switches off
   // what is on): started where it is false, its policy may make it true, in another situation.
   for (const Option& o : options) {
@@ -465,6 +483,12 @@ std::size_t ContextualProposer::requireAdd(GroundingContext& ctx, std::uint32_t 
 std::size_t ContextualProposer::useContext(GroundingContext& ctx, const PlanCheck& check,
                                            const FailedTask& f, std::size_t& budget) {
   std::size_t proposed = 0;
+  // First the goals a schema's trials made true through a parameter its model does not add them
+  // for (the pour into an empty cup, when the model knows the carton it pours from only): that
+  // is nearer the task than an achiever of what blocks the modelled one (a full cup, to pour
+  // from it), and once that achiever is asked for, the schema cannot add both.
+  for (const GroundLiteral& g : f.context.unreachable_goals)
+    if (!g.negated) proposed += seekAchiever(ctx, f.task_set, g, budget, true);
   std::vector<GroundLiteral> needed;
   for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
   for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);

@@ -67,8 +67,11 @@ class ContextualProposer : public ModelProposer {
   };
   bool enoughOfType(GroundingContext& ctx, const Option& o, const GroundLiteral& needed,
                     const model::TaskSet& set, std::size_t& budget);
+  // Some schema should add `needed`. `unmodelled_only`: only where a model adds it through
+  // one parameter and its trials made it true through another.
   std::size_t seekAchiever(GroundingContext& ctx, std::uint32_t task_set,
-                           const GroundLiteral& needed, std::size_t& budget);
+                           const GroundLiteral& needed, std::size_t& budget,
+                           bool unmodelled_only = false);
   std::size_t toggledBack(GroundingContext& ctx, std::uint32_t schema, const Literal& consumed,
                           const std::vector<ObjectIndex>& partial, const GroundLiteral& needed,
                           const model::TaskSet& set, std::size_t& budget);

@@ -558,7 +558,9 @@ action Pick(r: arm, x: movable, s: surface) {
   del: HandEmpty(r), On(x, s);
   policy: top_grasp;
 }
-action Place(r: arm, x: movable, s: surface) {
+// Onto the table only: set down on a vessel, a carton needs it clear, which a table with
+// things on it is not either, and no written precondition says both.
+action Place(r: arm, x: movable, s: place) {
   pre: Holding(r, x), InReach(r, s);
   add: On(x, s), HandEmpty(r);
   del: Holding(r, x);
