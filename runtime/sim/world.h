@@ -227,8 +227,9 @@ class World {
   std::optional<Interior> interior(BodyIndex fixture) const;
   // The fixture whose handle the robot's hand grips (closing the gripper on a handle).
   std::optional<BodyIndex> heldHandle(BodyIndex robot) const;
-  // Switches: fixtures with a `button` (URDF link or scene keypoint). A TCP coming within
-  // 1.5 cm of the button toggles it; it toggles again only after the TCP has left that zone.
+  // Switches: fixtures with a `button` (URDF link or scene keypoint). A TCP coming to rest
+  // within 1.5 cm of the button (slower than 5 cm/s) toggles it; it toggles again only after
+  // the TCP has left that zone.
   bool hasSwitch(BodyIndex fixture) const;
   bool switchedOn(BodyIndex fixture) const;       // false for a fixture without a switch
   void setSwitchedOn(BodyIndex fixture, bool on);  // scenario set-up
