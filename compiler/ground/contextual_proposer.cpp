@@ -62,8 +62,60 @@ RefinementProposal ContextualProposer::refine(GroundingContext& ctx, std::uint32
                                               const VerificationOutcome& outcome) {
   RefinementProposal r =
       extendedInstead(ctx, schema, model, outcome, ground::refine(ctx, schema, model, outcome));
-  if (!r.model && ctx.schemas[schema].schema.decl.pre.hole) return narrowedToSituation(ctx, schema, model, outcome, r);
+  if (!r.model && ctx.schemas[schema].schema.decl.pre.hole)
+    r = narrowedToSituation(ctx, schema, model, outcome, r);
+  if (!r.model) splitByType(ctx, schema, model);
   return r;
+}
+
+// Consistent trials of the narrower type a split at verification needs. Two were chance in
+// Storage (symbolic, seed 24): PutInside_bin split off from two puts into the bin kept
+// InReach(r, c), which no arm has of a bin, before its trials could show the table it stands on.
+constexpr std::size_t kMinTypeSplitEvidence = 4;
+
+// No change to the model explains the failures, but the type of one parameter does: a
+// two-arm lift holds a bin in every trial and a lego in none ("too short for two arms"),
+// which no literal says; no trial of another type was consistent. A copy narrowed to that type is proposed with the model (splitType);
+// the schema keeps its note, and its trials of that type go to the copy.
+void ContextualProposer::splitByType(GroundingContext& ctx, std::uint32_t schema,
+                                     const ActionModel& model) {
+  if ((model.add.empty() && model.del.empty()) || ctx.schemas[schema].schema.variant) return;
+  std::vector<JudgedTrial> judged;
+  for (JudgedTrial& j : judgeTrials(ctx, schema, model, ctx.schemas[schema].trials))
+    if (j.verdict.applicable) judged.push_back(std::move(j));
+  std::optional<TypeSplit> split = splitType(ctx, schema, judged, ctx.options.min_success_rate);
+  if (!split || split->consistent < kMinTypeSplitEvidence) return;
+  std::size_t consistent = 0;
+  for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
+  // Not when other types succeed sometimes: then a literal of a narrower type may be what
+  // decides (a press starts an appliance only with its door shut, and c: fixture has no
+  // IsClosed(c)), and a copy for one type would leave the others without the effect.
+  if (consistent != split->consistent) return;
+  const std::string name = ctx.schemas[schema].schema.name(ctx.domain);
+  const std::string param =
+      ctx.domain.nameOf(ctx.schemas[schema].schema.decl.params[split->param].name);
+  const std::string type = ctx.domain.nameOf(ctx.domain.types[split->type].name);
+  std::vector<std::size_t> fitting;
+  for (std::size_t id : ctx.schemas[schema].trials) {
+    const TrialRecord& r = ctx.log[id];
+    const model::ObjectIndex o = r.binding.at(split->param);
+    if (o != model::kNone &&
+        ctx.domain.isSubtype(ctx.taskSet(r.task_set).objects.at(o).type, split->type))
+      fitting.push_back(id);
+  }
+  std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, split->param, split->type);
+  if (!copy) return;
+  ctx.schemas[*copy].trials = std::move(fitting);
+  ctx.schemas[*copy].schema.extensions = 0;  // its situation may need a parameter of its own
+  const std::string copy_name = ctx.schemas[*copy].schema.name(ctx.domain);
+  ctx.refinements.push_back(
+      {name, "specialized", copy_name + " (" + param + ": " + type + ")",
+       name + " ended consistent in " + std::to_string(split->consistent) + "/" +
+           std::to_string(split->trials) + " trials where " + param + " was a " + type +
+           " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
+           " trials overall, and no literal over its parameters separates them",
+       ctx.cycle});
+  ctx.propose(*copy, model, "specialized from " + name);
 }
 
 // ---- evidence for one schema
@@ -153,6 +205,19 @@ std::size_t ContextualProposer::proposeFromEvidence(GroundingContext& ctx, std::
     probe(ctx, q, "probe");
     m = inducedModel(ctx, schema, s.required_add, &why);
   }
+  // The trials held another object than the one the policy is given (induce.h,
+  // displacedParameter): trials where the policy's own object is in the hand say what the
+  // action does over its parameters, before a model without it is proposed.
+  if (s.schema.extendable() && s.displaced && !contains(s.displaced_probed, *s.displaced)) {
+    const Literal wanted = *s.displaced;
+    s.displaced_probed.push_back(wanted);
+    std::vector<Literal> holds = s.schema.decl.pre.hole ? std::vector<Literal>{}
+                                                        : s.schema.given().pre;
+    holds.push_back(wanted);
+    probe(ctx, startsWhere(schema, kProbeTrials, holds),
+          "probe with " + literalText(ctx.domain, s.schema.decl, wanted));
+    m = inducedModel(ctx, schema, s.required_add, &why);
+  }
   if (!m) {
     s.note = "no model: " + why;
     return 0;
@@ -198,7 +263,7 @@ bool ContextualProposer::enoughOfType(GroundingContext& ctx, const Option& o,
                                       const GroundLiteral& needed, const model::TaskSet& set,
                                       std::size_t& budget) {
   const SchemaState& s = ctx.schemas[o.schema];
-  if (!s.schema.decl.add.hole || s.schema.specialized || typedEffect(ctx, o.schema, o.lifted) ||
+  if (!s.schema.decl.add.hole || s.schema.variant || typedEffect(ctx, o.schema, o.lifted) ||
       !typedEffect(ctx, o.schema, o.lifted, 1))
     return true;
   const std::optional<std::size_t> index = indexOf(s.space, o.lifted);
@@ -403,15 +468,19 @@ std::vector<std::vector<Literal>> ContextualProposer::experimentStarts(
 
 // The effect a task needs belongs to a narrower type of one of its parameters (typedEffect):
 // the copy of the schema with that type is asked to add it, starting from the trials that fit
-// it; the schema keeps what it does elsewhere. nullopt: not such an effect (or the schema is a
-// copy already, its add clause was written, or a copy of that name exists).
+// it; the schema keeps what it does elsewhere. A copy is split again by a narrower type
+// (PutInside_fixture puts into containers and onto tables: PutInside_container adds In(x, c)).
+// nullopt: not such an effect (or its add clause was written, the schema is a variant, or a
+// copy of that name exists). A variant is not split: a press learned from starts where the
+// switch was off starts a device, not an open oven, and its copy for devices left the ovens
+// with no way to start (Cook Meal from absent models, symbolic, seed 24).
 std::optional<std::size_t> ContextualProposer::requireAddOfType(GroundingContext& ctx,
                                                                 std::uint32_t schema,
                                                                 const Literal& lifted,
                                                                 const GroundLiteral& needed,
                                                                 const model::TaskSet& set) {
   const SchemaState& s = ctx.schemas[schema];
-  if (!s.schema.decl.add.hole || s.schema.specialized) return std::nullopt;
+  if (!s.schema.decl.add.hole || s.schema.variant) return std::nullopt;
   std::optional<TypedEffect> e = typedEffect(ctx, schema, lifted);
   if (!e) return std::nullopt;
   const std::string name = s.schema.name(ctx.domain);
@@ -434,7 +503,8 @@ std::optional<std::size_t> ContextualProposer::requireAddOfType(GroundingContext
   // needs the surface the bin stands on).
   ctx.schemas[added].schema.extensions = 0;
   ctx.refinements.push_back({name, "specialized",
-                             name + "_" + type + " (" + param + ": " + type + ") adds " +
+                             ctx.schemas[added].schema.name(ctx.domain) + " (" + param + ": " +
+                                 type + ") adds " +
                                  literalText(ctx.domain, ctx.schemas[added].schema.decl, lifted),
                              e->evidence, ctx.cycle});
   return requireAdd(ctx, added, lifted, needed, set);

@@ -107,6 +107,9 @@ class ContextualProposer : public ModelProposer {
                              const std::string& kept_as);
   std::optional<std::uint32_t> findSchema(const GroundingContext& ctx,
                                           const std::string& name) const;
+  void splitByType(GroundingContext& ctx, std::uint32_t schema, const ActionModel& model);
+  std::string copyName(const GroundingContext& ctx, std::uint32_t schema, std::uint32_t param,
+                       model::TypeId type) const;
   std::optional<std::uint32_t> addTypedCopy(GroundingContext& ctx, std::uint32_t schema,
                                             std::uint32_t param, model::TypeId type);
   // A parameter and a narrower type under which the trials were consistent often enough to

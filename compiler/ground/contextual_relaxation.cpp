@@ -157,21 +157,23 @@ std::size_t ContextualProposer::relaxLifted(GroundingContext& ctx, std::uint32_t
     if (!copy) {
       // Split off for another precondition already (NavigateTo_fixture, without Clear(s2)):
       // that copy is the one to try without this one too.
-      std::optional<std::uint32_t> existing = findSchema(ctx, name + "_" + type);
+      std::optional<std::uint32_t> existing =
+          findSchema(ctx, copyName(ctx, schema, split->param, split->type));
       const ActionModel* theirs = existing ? currentModel(ctx, *existing) : nullptr;
       if (!theirs || !contains(theirs->pre, pre)) return 0;
       return relaxLifted(ctx, *existing, pre, budget);
     }
     const std::uint32_t added = *copy;  // `s` dangles from here on
     ctx.schemas[added].relaxed_away = std::move(relaxed_away);
+    const std::string copy_name = ctx.schemas[added].schema.name(ctx.domain);
     ctx.refinements.push_back(
-        {name, "specialized", name + "_" + type + " (" + param + ": " + type + ") without " + text,
+        {name, "specialized", copy_name + " (" + param + ": " + type + ") without " + text,
          name + " without " + text + " ended consistent in " + std::to_string(split->consistent) +
              "/" + std::to_string(split->trials) + " trials where " + param + " was a " + type +
              " and in " + std::to_string(consistent) + "/" + std::to_string(judged.size()) +
              " trials overall",
          ctx.cycle});
-    addStaleDeletes(ctx, schema, name + "_" + type, unrelaxed, relaxed, of_type, pre);
+    addStaleDeletes(ctx, schema, copy_name, unrelaxed, relaxed, of_type, pre);
     return ctx.propose(added, relaxed, "specialized from " + name) ? 1 : 0;
   }
   return 0;
@@ -371,6 +373,7 @@ std::size_t ContextualProposer::proposeVariant(GroundingContext& ctx, std::uint3
   variant.decl.name = ctx.domain.symbols.intern(variant_name);
   variant.source = model::kNone;
   variant.specialized = true;
+  variant.variant = true;
   const std::string verified_text = ctx.text(schema, verified);
   const std::string text = literalText(ctx.domain, s.schema.decl, *distinct);
   std::uint32_t added = ctx.addSchema(std::move(variant));  // `s` dangles from here on
@@ -397,8 +400,7 @@ std::optional<std::uint32_t> ContextualProposer::addTypedCopy(GroundingContext& 
                                                               std::uint32_t schema,
                                                               std::uint32_t param,
                                                               model::TypeId type) {
-  const std::string name = ctx.schemas[schema].schema.name(ctx.domain) + "_" +
-                           ctx.domain.nameOf(ctx.domain.types[type].name);
+  const std::string name = copyName(ctx, schema, param, type);
   for (const SchemaState& other : ctx.schemas)
     if (other.schema.name(ctx.domain) == name) return std::nullopt;
   Schema narrowed = ctx.schemas[schema].schema;
@@ -409,6 +411,21 @@ std::optional<std::uint32_t> ContextualProposer::addTypedCopy(GroundingContext& 
   std::uint32_t added = ctx.addSchema(std::move(narrowed));
   ctx.sampler.inherit(schema, added);
   return added;
+}
+
+// The name of a copy narrowed to `type`: the schema's and the type's. A copy of a copy is
+// named after the original when the narrowed parameter is the one its name says
+// (PutInside_fixture narrowed to containers is PutInside_container).
+std::string ContextualProposer::copyName(const GroundingContext& ctx, std::uint32_t schema,
+                                         std::uint32_t param, model::TypeId type) const {
+  const Schema& from = ctx.schemas[schema].schema;
+  std::string base = from.name(ctx.domain);
+  const std::string suffix =
+      "_" + ctx.domain.nameOf(ctx.domain.types[from.decl.params[param].type.object_type].name);
+  if (from.specialized && base.size() > suffix.size() &&
+      base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0)
+    base.resize(base.size() - suffix.size());
+  return base + "_" + ctx.domain.nameOf(ctx.domain.types[type].name);
 }
 
 // The TypeSplit (contextual_proposer_impl.h) the judged trials support at `rate`, if any.

@@ -92,6 +92,7 @@ std::optional<ActionModel> inducedModel(GroundingContext& ctx, std::uint32_t sch
       opt.trace = [&ctx](const std::string& line) { ctx.trace(line); };
     }
     Induction ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);
+    if (ind.displaced) s.displaced = ind.displaced;
     if (ind.model && s.schema.extendable() && ind.extension) {
       ctx.extend(schema, ind.extension->pattern, ind.extension->added);
       ind = induce(ctx.domain, s.schema, s.space, ctx.lifted(schema, policy), opt);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compiler/ground/grounding_context.h"
 #include "compiler/ground/schema.h"
 #include "compiler/ground/testing/ground_test_util.h"
 #include "compiler/ground/testing/tabletop_world.h"
@@ -191,6 +192,30 @@ std::string exampleText(const std::string& name) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+TEST_CASE("a written wildcard is of the kind the action's other literal of its predicate names") {
+  // tidy_home_defects.btg: MoveTo(r, s: fixture) adds InReach(r, s) and deletes InReach(r, _),
+  // the fixture the base leaves. The reach of the object in the hand travels with the base; it
+  // is no kind the author wrote, so it is no evidence against the delete.
+  auto d = checkText(exampleText("tidy_home_defects.btg"));
+  TabletopWorld world(*d);
+  FakeTrialRunner runner(world);
+  GroundOptions options;
+  GroundingContext ctx(*d, runner, options, nullptr);
+  const model::TaskSet& set = ctx.domain.task_sets.at(0);
+  auto atom = [&](const std::string& a, const std::string& b) {
+    Atom out;
+    out.predicate = *ctx.domain.findPredicate("InReach");
+    for (const std::string& name : {a, b})
+      for (model::ObjectIndex o = 0; o < set.objects.size(); ++o)
+        if (ctx.domain.nameOf(set.objects[o].name) == name) out.args.push_back(o);
+    REQUIRE(out.args.size() == 2);
+    return out;
+  };
+  CHECK(ctx.relevant(0, atom("fetch", "cabinet")));
+  CHECK(ctx.relevant(0, atom("fetch", "breakfast_table")));
+  CHECK_FALSE(ctx.relevant(0, atom("fetch", "book")));
 }
 
 TEST_CASE("Cook Meal without action models grounds from its policy templates") {

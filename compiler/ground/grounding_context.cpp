@@ -18,6 +18,22 @@ void mark(std::vector<bool>& used, const std::vector<Literal>& literals) {
     if (l.predicate < used.size()) used[l.predicate] = true;
 }
 
+// The kind of object a written `_` stands for: the type of the parameter another literal of the
+// action has in its place (`del: InReach(r, _)` beside `add: InReach(r, s)` with s: fixture is
+// about fixtures), else the predicate's. Read as any surface, the drive's delete took in the
+// reach of the object in the hand, which travels with the base, and the refiner added
+// HandEmpty(r) to MoveTo (Tidy Home with defects, Simbody).
+model::TypeId wildcardKind(const model::Domain& domain, const model::ActionSchema& action,
+                           const Literal& literal, std::size_t position) {
+  for (const model::LiteralSet* clause : {&action.pre, &action.add, &action.del})
+    for (const Literal& other : clause->literals) {
+      if (other.predicate != literal.predicate || position >= other.args.size()) continue;
+      const Term& t = other.args[position];
+      if (t.kind == Term::Kind::Param) return action.params[t.param].type.object_type;
+    }
+  return domain.predicates[literal.predicate].params[position].type.object_type;
+}
+
 }  // namespace
 
 GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunner& trial_runner,
@@ -69,7 +85,7 @@ GroundingContext::GroundingContext(const model::Domain& input_domain, TrialRunne
         for (std::size_t i = 0; i < l.args.size(); ++i) {
           const model::Term& t = l.args[i];
           k.push_back(t.kind == Term::Kind::Param ? a.params[t.param].type.object_type
-                                                  : domain.predicates[l.predicate].params[i].type.object_type);
+                                                  : wildcardKind(domain, a, l, i));
         }
         written_kinds_.push_back(std::move(k));
       }

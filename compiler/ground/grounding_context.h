@@ -50,6 +50,10 @@ struct SchemaState {
   // Deletes refinement found the policy makes and a model kept believing (Clear(s) for a place):
   // true of the policy, so every model induced for it later has them too.
   std::vector<model::Literal> stale_deletes;
+  // What the last induction found an extension would stand in for (Holding(r, x), from
+  // put_inside trials that held another object), and those the schema was probed with.
+  std::optional<model::Literal> displaced;
+  std::vector<model::Literal> displaced_probed;
   std::size_t refinements = 0;
   std::vector<model::Literal> required_add;  // literals planning contexts asked it to add
   std::vector<model::Literal> refused_add;   // ... whose models no policy matched: not again

@@ -134,6 +134,38 @@ bool startSatisfies(const LiteralSpace& space, const LiftedTrial& t, const Actio
 
 }  // namespace
 
+std::optional<Literal> displacedParameter(const model::Domain& domain,
+                                          const model::ActionSchema& schema,
+                                          const ActionModel& model, const Pattern& pattern) {
+  std::size_t position = pattern.args.size();
+  for (std::size_t i = 0; i < pattern.args.size(); ++i)
+    if (pattern.args[i].kind == Term::Kind::Wildcard) position = i;
+  if (position == pattern.args.size()) return std::nullopt;
+  const model::ParamType& slot = domain.predicates.at(pattern.predicate).params.at(position).type;
+  if (!slot.is_object) return std::nullopt;
+  auto named = [&](std::uint32_t p) {
+    for (const auto* clause : {&model.add, &model.del})
+      for (const Literal& l : *clause)
+        for (const Term& t : l.args)
+          if (t.kind == Term::Kind::Param && t.param == p) return true;
+    return false;
+  };
+  for (std::uint32_t p = 0; p < schema.params.size(); ++p) {
+    const model::ParamType& type = schema.params[p].type;
+    if (!type.is_object || !domain.isSubtype(type.object_type, slot.object_type) || named(p))
+      continue;
+    bool distinct = true;
+    for (const Term& t : pattern.args)
+      distinct = distinct && !(t.kind == Term::Kind::Param && t.param == p);
+    if (!distinct) continue;
+    Literal own = pattern;
+    own.args[position].kind = Term::Kind::Param;
+    own.args[position].param = p;
+    return own;
+  }
+  return std::nullopt;
+}
+
 bool endFits(const model::Domain& domain, const model::ActionSchema& schema,
              const LiteralSpace& space, const LiftedTrial& trial, const ActionModel& model,
              const Relevance& relevant) {
@@ -241,9 +273,13 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   // A schema derived from a policy template may still gain a parameter: a change on one object
   // it does not bind, in every focus trial (On(x, _) for a grasp), is what says which.
   const bool extendable = schema.extendable();
-  auto extensions = [](const Learned& l) {
-    return std::count_if(l.unbound_deletes.begin(), l.unbound_deletes.end(), singleWildcard) +
-           std::count_if(l.unbound_adds.begin(), l.unbound_adds.end(), singleWildcard);
+  auto extension = [&](const Learned& l, const Pattern& p) {
+    return singleWildcard(p) && !displacedParameter(domain, schema.decl, l.model, p);
+  };
+  auto extensions = [&](const Learned& l) {
+    auto of = [&](const Pattern& p) { return extension(l, p); };
+    return std::count_if(l.unbound_deletes.begin(), l.unbound_deletes.end(), of) +
+           std::count_if(l.unbound_adds.begin(), l.unbound_adds.end(), of);
   };
   // No contradictions first; then models that use every parameter and bind their effects to
   // them (a change on an object the action does not name explains less, unless it can become a
@@ -358,11 +394,17 @@ Induction induce(const model::Domain& domain, const Schema& schema, const Litera
   // also frees x from a second holder): that object plays the bound one's part, and a parameter
   // for it would split the action into "with a second holder" and "without". It stays a stale
   // delete.
-  for (const Pattern& p : best->learned.unbound_deletes)
-    if (singleWildcard(p) && !widensDelete(out.model->del, p) && !out.extension)
-      out.extension = Induction::Extension{p, false};
-  for (const Pattern& p : best->learned.unbound_adds)
-    if (singleWildcard(p) && !out.extension) out.extension = Induction::Extension{p, true};
+  // Nor one that stands in for a parameter the policy is given (displacedParameter).
+  auto consider = [&](const Pattern& p, bool added) {
+    if (!singleWildcard(p) || out.extension || (!added && widensDelete(out.model->del, p))) return;
+    if (std::optional<Literal> own = displacedParameter(domain, schema.decl, out.model.value(), p)) {
+      if (!out.displaced) out.displaced = own;
+      return;
+    }
+    out.extension = Induction::Extension{p, added};
+  };
+  for (const Pattern& p : best->learned.unbound_deletes) consider(p, false);
+  for (const Pattern& p : best->learned.unbound_adds) consider(p, true);
   return out;
 }
 

@@ -45,11 +45,24 @@ struct Induction {
     bool added = false;
   };
   std::optional<Extension> extension;
+  // An extension refused because its object would stand in for a parameter the policy is
+  // given (displacedParameter): the pattern with that parameter in place of `_`, the start
+  // trials should have for the model over the template's own parameters.
+  std::optional<model::Literal> displaced;
   std::string why;  // when there is no model
 };
 
 Induction induce(const model::Domain& domain, const Schema& schema, const LiteralSpace& space,
                  const std::vector<LiftedTrial>& trials, const InductionOptions& options = {});
+
+// The parameter a derived schema's extension would stand in for: one of the template's that
+// fits the pattern in place of `_` while no effect of `model` names it. put_inside(r, x, c)
+// probed while the hand held another object x2 put x2 where x would go: a parameter for x2
+// takes the part of x, which then only sizes the spot, and the action goes wrong wherever x is
+// not the held object's size. Returns the pattern with that parameter in place of `_`.
+std::optional<model::Literal> displacedParameter(const model::Domain& domain,
+                                                 const model::ActionSchema& schema,
+                                                 const ActionModel& model, const Pattern& pattern);
 
 // Whether a trial's end fits `model` given its start (pre \ del still true, add true, del
 // false), on the literals of the space. Wildcard deletes are checked on the unbound atoms.

@@ -2,7 +2,9 @@
 // Ground(), against the symbolic tabletop, whose hidden physics has the failure each defect
 // relies on).
 #include "compiler/ground/refiner.h"
+#include "compiler/ground/completeness.h"
 #include "compiler/ground/contrast.h"
+#include "compiler/ground/proposer.h"
 #include "compiler/ground/evidence_model.h"
 #include "compiler/ground/report.h"
 
@@ -64,6 +66,24 @@ struct HandRun {
       if (ctx.domain.nameOf(set.objects[o].name) == name) return o;
     FAIL("no object " << name);
     return model::ObjectIndex{0};
+  }
+  std::uint32_t schema(const std::string& name) const {
+    for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i)
+      if (ctx.schemas[i].schema.name(ctx.domain) == name) return i;
+    FAIL("no schema " << name);
+    return 0;
+  }
+  // A trial of the schema's first template from exactly `start` (nothing else randomised).
+  TrialPlan trial(std::uint32_t schema, std::vector<model::ObjectIndex> binding,
+                  std::vector<model::GroundLiteral> start) const {
+    TrialPlan p;
+    p.schema = schema;
+    p.binding = std::move(binding);
+    p.policy = ctx.schemas[schema].schema.decl.policies.front();
+    p.start = std::move(start);
+    p.randomize_others = false;
+    p.purpose = "test";
+    return p;
   }
   model::GroundLiteral atom(const std::string& predicate, std::vector<model::ObjectIndex> args) const {
     model::GroundLiteral l;
@@ -455,6 +475,56 @@ action PutInside(r: arm, x: movable, c: surface) { pre: ?; add: ?; del: ?; polic
   }
 }
 
+TEST_CASE("a copy narrowed to a type is split again for an effect of a narrower type") {
+  // PutInside_fixture (split off PutInside for fixtures) puts onto tables and into cabinets.
+  // A task needs In(book, cabinet): the copy's copy for containers is asked for it, named after
+  // the original; IsOpen(c) is a literal of that copy only (c: fixture has none).
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain tidy;
+import "std/household.btg";
+scene home {
+  robot fetch: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: fixture = box(60cm, 60cm, 4cm) at (0.5, 0, 0.3);
+  fixture desk: fixture = box(60cm, 60cm, 4cm) at (0, 0.6, 0.3);
+  fixture cabinet: container = box(40cm, 40cm, 40cm) at (0.5, 0.6, 0.2);
+  object book: movable = box(12cm, 8cm, 3cm) at (0.5, 0, 0.335) mass 0.3kg;
+}
+tasks Tidy in home {
+  init: HandEmpty(fetch), On(book, table), IsOpen(cabinet);
+  task store: goal In(book, cabinet);
+}
+action PutInside_fixture(r: arm, x: movable, c: fixture) { pre: ?; add: ?; del: ?; policy: put_inside; }
+)");
+  HandRun run(*domain);
+  GroundingContext& ctx = run.ctx;
+  const std::uint32_t put = 0;
+  ctx.schemas[put].schema.specialized = true;
+  const model::ObjectIndex fetch = run.object("fetch"), book = run.object("book"),
+                           table = run.object("table"), desk = run.object("desk"),
+                           cabinet = run.object("cabinet");
+  auto putInto = [&](model::ObjectIndex c) {
+    return run.trial(put, {fetch, book, c},
+                     {run.atom("Holding", {fetch, book}), run.atom("IsOpen", {cabinet}),
+                      run.atom("InReach", {fetch, c})});
+  };
+  for (std::size_t id : ctx.run({putInto(cabinet), putInto(cabinet), putInto(table), putInto(table),
+                                 putInto(desk), putInto(desk)}))
+    REQUIRE_MESSAGE(ctx.log[id].result.policy_succeeded, ctx.log[id].result.failure_reason);
+  std::string why;
+  std::optional<ActionModel> onto = inducedModel(ctx, put, {}, &why);
+  REQUIRE_MESSAGE(onto, why);
+  ctx.schemas[put].candidate = *onto;
+  const PlanCheck check = planAll(ctx, ModelSet::WithCandidates);
+  REQUIRE(check.failed.size() == 1);
+  std::unique_ptr<ModelProposer> proposer = makeContextualProposer();
+  proposer->propose(ctx, &check);
+  const SchemaState& c = ctx.schemas[run.schema("PutInside_container")];
+  REQUIRE(c.candidate);
+  const std::string text = modelText(ctx.domain, c.schema.decl, *c.candidate);
+  INFO(text);
+  CHECK(text.find("In(x, c)") != std::string::npos);
+}
+
 // Placing beside another block fails now and then (here: a bad approach height), so no
 // literal holds in every consistent trial, and narrowing would ask for a clear table. Where the
 // schema was relaxed from Clear(s) (trials placed beside blocks, and a plan needed that), it
@@ -737,36 +807,126 @@ tasks Set in bench {
 )");
   HandRun run(*domain);
   GroundingContext& ctx = run.ctx;
-  std::optional<std::uint32_t> place;
-  for (std::uint32_t i = 0; i < ctx.schemas.size(); ++i)
-    if (ctx.schemas[i].schema.name(ctx.domain) == "PlaceOn") place = i;
-  REQUIRE(place);
+  const std::uint32_t place = run.schema("PlaceOn");
   const model::ObjectIndex left = run.object("left"), right = run.object("right"),
                            cube = run.object("cube"), table = run.object("table");
-  TrialPlan p;
-  p.schema = *place;
-  p.binding = {left, cube, table};
-  p.policy = ctx.schemas[*place].schema.decl.policies.front();
-  p.start = {run.atom("Holding", {left, cube}), run.atom("Holding", {right, cube}),
-             run.atom("Clear", {table}), run.atom("Clear", {cube}),
-             run.atom("InReach", {left, table}), run.atom("InReach", {right, table}),
-             run.atom("InReach", {left, cube}), run.atom("InReach", {right, cube})};
-  p.randomize_others = false;
-  p.purpose = "test";
+  const TrialPlan p = run.trial(
+      place, {left, cube, table},
+      {run.atom("Holding", {left, cube}), run.atom("Holding", {right, cube}),
+       run.atom("Clear", {table}), run.atom("Clear", {cube}), run.atom("InReach", {left, table}),
+       run.atom("InReach", {right, table}), run.atom("InReach", {left, cube}),
+       run.atom("InReach", {right, cube})});
   for (std::size_t id : ctx.run({p, p, p})) {
     const TrialResult& r = ctx.log[id].result;
     REQUIRE_MESSAGE(r.realized, (r.problems.empty() ? "" : r.problems.front()));
     REQUIRE_MESSAGE(r.policy_succeeded, r.failure_reason);
   }
   std::string why;
-  std::optional<ActionModel> m = inducedModel(ctx, *place, {}, &why);
+  std::optional<ActionModel> m = inducedModel(ctx, place, {}, &why);
   REQUIRE_MESSAGE(m, why);
-  const model::ActionSchema& decl = ctx.schemas[*place].schema.decl;
+  const model::ActionSchema& decl = ctx.schemas[place].schema.decl;
   const std::string text = modelText(ctx.domain, decl, *m);
   INFO(text);
   CHECK(decl.params.size() == 3);
   CHECK(text.find("Holding(_, x)") != std::string::npos);
   CHECK(text.find("add: On(x, s)") != std::string::npos);
+}
+
+const char* kPlaceWhatIsHeld = R"(
+domain held;
+import "std/manipulation.btg";
+scene bench {
+  robot arm: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(50cm, 80cm, 4cm) at (0.4, 0, -0.02);
+  object cube: block = box(4cm, 4cm, 4cm) at (0.4, -0.1, 0.02) mass 0.1kg;
+  object brick: block = box(4cm, 4cm, 4cm) at (0.4, 0.1, 0.02) mass 0.1kg;
+}
+tasks Set in bench {
+  init: HandEmpty(arm), On(cube, table), On(brick, table), Clear(cube), Clear(brick),
+        InReach(arm, table);
+  task stack: goal On(cube, brick);
+}
+)";
+
+TEST_CASE("an object held instead of the policy's own is no parameter: that one is probed in the hand") {
+  // place_on(r, x, s) sets down whatever the hand holds, where x would go, as in Simbody. Trials
+  // whose hand held another object made Holding(r, _) false and On(_, s) true: a parameter x2
+  // for it would take x's part, and x would only size the spot (Storage from absent models put
+  // the big box on the board with a lego's spot, and the plan failed at run time).
+  std::shared_ptr<const model::Domain> domain = checkText(kPlaceWhatIsHeld);
+  TabletopRules rules;
+  rules.places_what_is_held = true;
+  HandRun run(*domain, rules);
+  GroundingContext& ctx = run.ctx;
+  const std::uint32_t place = run.schema("PlaceOn");
+  const model::ObjectIndex arm = run.object("arm"), cube = run.object("cube"),
+                           brick = run.object("brick"), table = run.object("table");
+  const TrialPlan p = run.trial(
+      place, {arm, cube, table},
+      {run.atom("Holding", {arm, brick}), run.atom("On", {cube, table}), run.atom("Clear", {cube}),
+       run.atom("Clear", {brick}), run.atom("InReach", {arm, table}),
+       run.atom("InReach", {arm, cube}), run.atom("InReach", {arm, brick})});
+  for (std::size_t id : ctx.run({p, p, p})) {
+    const TrialResult& r = ctx.log[id].result;
+    REQUIRE_MESSAGE(r.realized, (r.problems.empty() ? "" : r.problems.front()));
+    REQUIRE_MESSAGE(r.policy_succeeded, r.failure_reason);
+  }
+  std::string why;
+  inducedModel(ctx, place, {}, &why);
+  const SchemaState& s = ctx.schemas[place];
+  CHECK(s.schema.decl.params.size() == 3);
+  REQUIRE(s.displaced);
+  CHECK(literalText(ctx.domain, s.schema.decl, *s.displaced) == "Holding(r, x)");
+
+  // Grounded, the place is probed with its own object in the hand and learns to put that one.
+  Grounded g = ground(kPlaceWhatIsHeld, rules);
+  INFO(g.refinements());
+  const GroundedAction& placed = g.action("PlaceOn");
+  CHECK(placed.schema.decl.params.size() == 3);
+  CHECK(g.model("PlaceOn").find("add: On(x, s)") != std::string::npos);
+  CHECK(g.result.complete);
+}
+
+TEST_CASE("a failure only the type of a parameter separates gives a copy narrowed to the other type") {
+  // One arm cannot carry a bin (too heavy) and carries any block; no literal says which is
+  // which. Place's trials over x: movable fail on the bins, so its model is not verified;
+  // Place_block is, in the first cycle. (Without the split at verification, planning asked
+  // for On(cube, shelf) two cycles later and the typed effect gave Place_block then.)
+  Grounded g = ground(R"(
+domain heavy;
+import "std/household.btg";
+scene bench {
+  robot arm: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(50cm, 80cm, 4cm) at (0.4, 0, -0.02);
+  fixture shelf: place = box(30cm, 30cm, 4cm) at (0.3, 0.5, 0.2);
+  object cube: block = box(4cm, 4cm, 4cm) at (0.4, -0.1, 0.02) mass 0.1kg;
+  object crate: bin = box(20cm, 20cm, 10cm) at (0.4, 0.15, 0.05) mass 1kg;
+  object tub: bin = box(20cm, 20cm, 10cm) at (0.2, 0.15, 0.05) mass 1kg;
+}
+tasks Carry in bench {
+  init: HandEmpty(arm), On(cube, table), On(crate, table), On(tub, table),
+        Clear(cube), Clear(crate), Clear(tub), Clear(shelf), InReach(arm, table), InReach(arm, shelf);
+  task shelve: goal On(cube, shelf);
+}
+action Pick(r: arm, x: movable, s: surface) {
+  pre: HandEmpty(r), On(x, s), Clear(x), InReach(r, s);
+  add: Holding(r, x);
+  del: HandEmpty(r), On(x, s);
+  policy: top_grasp;
+}
+action Place(r: arm, x: movable, s: surface) {
+  pre: ?;
+  add: ?;
+  del: ?;
+  policy: place_on;
+}
+)");
+  INFO(g.refinements());
+  CHECK(g.refined("Place", "specialized", "Place_block (x: block)"));
+  CHECK(g.action("Place_block").status == ActionStatus::Verified);
+  CHECK(g.action("Place").status != ActionStatus::Verified);
+  CHECK(g.result.complete);
+  CHECK(g.result.feedback_cycles == 0);
 }
 
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {

@@ -49,6 +49,9 @@ struct Schema {
   // cache key leaves out the last `extensions` parameters of a derived schema).
   std::size_t extensions = 0;
   bool specialized = false;             // a copy of another with a parameter's type narrowed
+  // A copy for another mode of the policy (PourInto_IsHalfFull), specialized too. A variant
+  // gets no variants and no typed copies of its own: the situations would multiply.
+  bool variant = false;
 
   // A derived schema gains at most one parameter (see ContextualProposer::requireAddOfType for
   // the copy that may gain one more).

@@ -15,6 +15,7 @@ struct Run {
   Arrangement w;
   FakeOutcome out;
   bool grasp_opens_first = false;
+  bool places_what_is_held = false;
 
   bool fail(std::string why, double error = 0.05) {
     out.succeeded = false;
@@ -53,6 +54,9 @@ struct Run {
   }
   // The object `arm` holds goes onto (or into) s, or onto whatever occupies s.
   bool place(ObjectIndex arm, ObjectIndex x, ObjectIndex s, bool inside) {
+    if (places_what_is_held && !m.holds(w, arm, x))
+      for (ObjectIndex held = 0; held < w.place.size(); ++held)
+        if (m.holds(w, arm, held)) x = held;
     Place& p = w.place[x];
     if (!m.holds(w, arm, x)) return true;  // the arm moves and opens an empty hand
     if (!m.reaches(w, arm, s)) return outOfReach();
@@ -157,6 +161,7 @@ FakeOutcome TabletopWorld::execute(const TrialRequest& request, const State& sta
   Run run{m, decoded ? *decoded : m.empty(), {}};
   run.out.end = start;
   run.grasp_opens_first = rules_.grasp_opens_first;
+  run.places_what_is_held = rules_.places_what_is_held;
   const std::string& name = domain_.nameOf(domain_.policies.at(request.policy).name);
   const std::vector<ObjectIndex>& a = request.objects;
   auto arg = [&](std::size_t i) { return i < a.size() ? a[i] : kNone; };

@@ -40,6 +40,10 @@ struct TabletopRules {
   // A grasp with a full hand opens it first, as the Simbody policies do: what it held drops to
   // the floor (default: the grasp fails and nothing moves).
   bool grasp_opens_first = false;
+  // A place or a put sets down whatever the hand holds, where x would go, as the Simbody
+  // policies do (x only sizes the spot; default: a place of an object the hand does not hold
+  // moves an empty hand).
+  bool places_what_is_held = false;
   // Trials are watched as in Simbody, and a door swings through ajar: opening, IsClosed(c)
   // reads false at 1 s and IsOpen(c) true at 2 s (closing the other way round); every other
   // change at 2 s (default: unwatched trials).
