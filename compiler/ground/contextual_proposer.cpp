@@ -75,8 +75,9 @@ constexpr std::size_t kMinTypeSplitEvidence = 4;
 
 // No change to the model explains the failures, but the type of one parameter does: a
 // two-arm lift holds a bin in every trial and a lego in none ("too short for two arms"),
-// which no literal says; no trial of another type was consistent. A copy narrowed to that type is proposed with the model (splitType);
-// the schema keeps its note, and its trials of that type go to the copy.
+// which no literal says, and no trial of another type was consistent. A copy narrowed to that
+// type is proposed with the model (splitType); the schema keeps its note, and its trials of
+// that type go to the copy too.
 void ContextualProposer::splitByType(GroundingContext& ctx, std::uint32_t schema,
                                      const ActionModel& model) {
   if ((model.add.empty() && model.del.empty()) || ctx.schemas[schema].schema.variant) return;
