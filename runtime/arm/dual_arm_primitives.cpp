@@ -250,47 +250,67 @@ std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex 
   return std::make_unique<StagedStep>("hand_over", std::move(stages));
 }
 
-std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex b,
-                                                sim::BodyIndex x, double height) {
-  auto grips = std::make_shared<std::pair<Eigen::Vector3d, Eigen::Vector3d>>();
-  auto across = std::make_shared<std::pair<Eigen::Matrix3d, Eigen::Matrix3d>>();
+namespace {
+
+// The stages by which each hand grips x near the end towards its base, side by side: open,
+// hover above the grip, descend onto it, close; then each must hold x. x stays where it is.
+std::vector<Stage> gripEndStages(const std::vector<sim::BodyIndex>& hands, sim::BodyIndex x) {
+  struct Grip {
+    Eigen::Vector3d point;
+    Eigen::Matrix3d across;
+  };
+  auto grips = std::make_shared<std::vector<Grip>>();
   std::vector<Stage> stages;
   stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
     if (w.role(x) != model::BodyRole::Object) {
       *reason = "'" + w.name(x) + "' is not an object";
       return false;
     }
-    grips->first = endGrip(w, x, baseOf(w, a));
-    grips->second = endGrip(w, x, baseOf(w, b));
-    if ((grips->first - grips->second).norm() < 0.05) {
-      *reason = "'" + w.name(x) + "' is too short for two hands";
-      return false;
-    }
     const Eigen::Vector3d axis = longAxis(w, x).first;
-    across->first = acrossAxis(axis, baseOf(w, a), grips->first);
-    across->second = acrossAxis(axis, baseOf(w, b), grips->second);
-    steps->push_back(makeOpen(a));
-    steps->push_back(makeOpen(b));
+    grips->clear();
+    for (sim::BodyIndex hand : hands) {
+      const Eigen::Vector3d point = endGrip(w, x, baseOf(w, hand));
+      for (const Grip& other : *grips)
+        if ((other.point - point).norm() < 0.05) {
+          *reason = "'" + w.name(x) + "' is too short for two hands";
+          return false;
+        }
+      grips->push_back({point, acrossAxis(axis, baseOf(w, hand), point)});
+      steps->push_back(makeOpen(hand));
+    }
     return true;
   });
-  const Eigen::Vector3d hover(0, 0, kHoverHeight);
+  auto reachAll = [=](const Eigen::Vector3d& offset) {
+    return [=](sim::World&, Steps* steps, std::string*) {
+      for (std::size_t i = 0; i < hands.size(); ++i)
+        steps->push_back(reachPose(hands[i], (*grips)[i].point + offset, (*grips)[i].across));
+      return true;
+    };
+  };
+  stages.push_back(reachAll(Eigen::Vector3d(0, 0, kHoverHeight)));
+  stages.push_back(reachAll(Eigen::Vector3d::Zero()));
   stages.push_back([=](sim::World&, Steps* steps, std::string*) {
-    steps->push_back(reachPose(a, grips->first + hover, across->first));
-    steps->push_back(reachPose(b, grips->second + hover, across->second));
+    for (sim::BodyIndex hand : hands) steps->push_back(makeClose(hand));
     return true;
   });
+  stages.push_back([=](sim::World& w, Steps*, std::string* reason) {
+    for (sim::BodyIndex hand : hands)
+      if (!holds(w, hand, x, reason)) return false;
+    return true;
+  });
+  return stages;
+}
+
+}  // namespace
+
+std::unique_ptr<PrimitiveStep> makeGripEnd(sim::BodyIndex r, sim::BodyIndex x) {
+  return std::make_unique<StagedStep>("grip_end", gripEndStages({r}, x));
+}
+
+std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex b,
+                                                sim::BodyIndex x, double height) {
+  std::vector<Stage> stages = gripEndStages({a, b}, x);
   stages.push_back([=](sim::World&, Steps* steps, std::string*) {
-    steps->push_back(reachPose(a, grips->first, across->first));
-    steps->push_back(reachPose(b, grips->second, across->second));
-    return true;
-  });
-  stages.push_back([=](sim::World&, Steps* steps, std::string*) {
-    steps->push_back(makeClose(a));
-    steps->push_back(makeClose(b));
-    return true;
-  });
-  stages.push_back([=](sim::World& w, Steps* steps, std::string* reason) {
-    if (!holds(w, a, x, reason) || !holds(w, b, x, reason)) return false;
     steps->push_back(std::make_unique<Translate>(a, Eigen::Vector3d(0, 0, height)));
     steps->push_back(std::make_unique<Translate>(b, Eigen::Vector3d(0, 0, height)));
     return true;

@@ -1,4 +1,4 @@
-// The two-arm steps of stdlib/std/dual_arm.btg: hand_over, lift_together, place_together. Each is
+// The two-arm steps of stdlib/std/dual_arm.btg: hand_over, grip_end, lift_together, place_together. Each is
 // a fixed sequence of stages; a stage runs one step per arm at the same time (both lifts start
 // together and, being straight lines of the same length, take the same time). The grips these
 // rely on are the World's: a hand closing on an object another hand holds, or on a crate away
@@ -18,6 +18,9 @@ namespace btgc::arm {
 // releaseWhenTaken: no moment in which both hold it); `from` opens and backs off.
 std::unique_ptr<PrimitiveStep> makeHandOver(sim::BodyIndex from, sim::BodyIndex to,
                                             sim::BodyIndex x);
+// The arm grips x near the end towards its base, where x stands, and does not lift it: the first
+// hand on something one arm cannot carry.
+std::unique_ptr<PrimitiveStep> makeGripEnd(sim::BodyIndex r, sim::BodyIndex x);
 // Both arms grip x near its two ends (along its longest horizontal axis), then lift together.
 std::unique_ptr<PrimitiveStep> makeLiftTogether(sim::BodyIndex a, sim::BodyIndex b,
                                                 sim::BodyIndex x, double height);

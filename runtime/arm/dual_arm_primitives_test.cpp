@@ -12,6 +12,12 @@ const char* kSource = R"(domain two_arms;
 import "std/dual_arm.btg";
 
 // One arm, alone, tries to pick the crate up.
+// One arm grips the crate's end where it stands.
+policy end_grip(r: arm, x: movable) {
+  open(r);
+  grip_end(r, x);
+}
+
 policy solo_lift(r: arm, x: movable) {
   open(r);
   reach(r, above(x.grasp, 10cm), 0deg);
@@ -86,6 +92,30 @@ TEST_CASE("two arms lift the 10 kg crate and set it on the board; one arm cannot
     f.world->settle(0.5);
     CHECK(f.crateBottom() < 0.03);
   }
+}
+
+TEST_CASE("each arm grips an end of the crate where it stands; both then carry it onto the board") {
+  Facing f;
+  REQUIRE(f.run("end_grip", {f.left, f.crate}).status == StepStatus::Success);
+  f.world->settle(0.5);
+  CHECK(f.world->heldObject(f.left) == f.crate);
+  CHECK(f.crateBottom() < 0.01);  // gripped, not lifted
+  REQUIRE(f.run("end_grip", {f.right, f.crate}).status == StepStatus::Success);
+  CHECK(f.world->heldObject(f.right) == f.crate);
+  CHECK(f.world->heldObject(f.left) == f.crate);
+  // The carry starts from the table, below the board's top.
+  REQUIRE(f.run("dual_place", {f.left, f.right, f.crate, f.board}).status == StepStatus::Success);
+  f.world->settle(0.5);
+  CHECK_FALSE(f.world->heldObject(f.left));
+  CHECK(f.crateBottom() == doctest::Approx(0.02).epsilon(0.1));
+  CHECK(f.world->pose(f.crate).translation().y() == doctest::Approx(0.3).epsilon(0.05));
+}
+
+TEST_CASE("grip_end on a fixture fails and says why") {
+  Facing f;
+  const PolicyReport r = f.run("end_grip", {f.left, f.table});
+  CHECK(r.status == StepStatus::Failure);
+  CHECK(r.reason.find("'table' is not an object") != std::string::npos);
 }
 
 }  // namespace

@@ -193,6 +193,10 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                  if (!expect("hand_over", a, {K::Body, K::Body, K::Body}, e)) return nullptr;
                  return makeHandOver(a[0].body, a[1].body, a[2].body);
                }));
+  registry.add("grip_end", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("grip_end", a, {K::Body, K::Body}, e)) return nullptr;
+                 return makeGripEnd(a[0].body, a[1].body);
+               }));
   registry.add("lift_together", step([](const Args& a, std::string* e) -> StepPointer {
                  if (!expect("lift_together", a, {K::Body, K::Body, K::Body, K::Number}, e))
                    return nullptr;
