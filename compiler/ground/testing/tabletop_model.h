@@ -31,7 +31,8 @@ struct TabletopWorld::Vocabulary {
 struct Place {
   enum class Kind : std::uint8_t { None, On, In, Held } kind = Kind::None;
   ObjectIndex where = model::kNone;  // On: the support; In: the receptacle
-  std::vector<ObjectIndex> holders;  // Held: the arms, sorted
+  // The arms holding it, sorted: Held, or gripping it where it stands On or In (end_grip).
+  std::vector<ObjectIndex> holders;
 };
 
 struct Arrangement {

@@ -30,7 +30,7 @@ struct Run {
     if (!m.reaches(w, arm, x)) return outOfReach();
     if (grasp_opens_first && !m.handEmpty(w, arm) && !m.holds(w, arm, x)) letGo(arm);
     Place& p = w.place[x];
-    if (p.kind == Place::Kind::Held) {
+    if (!p.holders.empty()) {
       if (m.holds(w, arm, x)) return true;
       if (!m.handEmpty(w, arm)) return fail("close: the hand already holds an object");
       p.holders.push_back(arm);  // a second hand on the same object
@@ -44,12 +44,24 @@ struct Run {
     p = Place{Place::Kind::Held, kNone, {arm}};
     return true;
   }
+  // end_grip: the hand grips x where it stands (a second hand on it, or the first of two).
+  bool gripWhereItStands(ObjectIndex arm, ObjectIndex x) {
+    if (!m.isArm(arm) || !m.isMovable(x)) return fail("grip_end: nothing to grip");
+    if (!m.reaches(w, arm, x)) return outOfReach();
+    if (m.holds(w, arm, x)) return true;
+    if (!m.handEmpty(w, arm)) return fail("close: the hand already holds an object");
+    Place& p = w.place[x];
+    if (p.kind == Place::Kind::In && m.hasDoor(p.where) && !w.open[p.where])
+      return fail("reach: the door is closed", 0.1);
+    p.holders.push_back(arm);
+    std::sort(p.holders.begin(), p.holders.end());
+    return true;
+  }
   // Whatever `arm` holds alone falls to the floor; a second hand keeps what both hold.
   void letGo(ObjectIndex arm) {
     for (Place& p : w.place) {
-      if (p.kind != Place::Kind::Held) continue;
       p.holders.erase(std::remove(p.holders.begin(), p.holders.end(), arm), p.holders.end());
-      if (p.holders.empty()) p = Place{};
+      if (p.kind == Place::Kind::Held && p.holders.empty()) p = Place{};
     }
   }
   // The object `arm` holds goes onto (or into) s, or onto whatever occupies s.
@@ -191,6 +203,7 @@ FakeOutcome TabletopWorld::execute(const TrialRequest& request, const State& sta
   else if (name == "pour_into") ok = run.pour(arg(0), arg(1), arg(2));
   else if (name == "navigate_to") ok = run.drive(arg(0), arg(1));
   else if (name == "handover") ok = run.handover(arg(0), arg(1), arg(2));
+  else if (name == "end_grip") ok = run.gripWhereItStands(arg(0), arg(1));
   else if (name == "dual_lift") ok = run.liftTogether(arg(0), arg(1), arg(2));
   else if (name == "dual_place") ok = run.placeTogether(arg(0), arg(1), arg(2), arg(3));
   else if (name == "carry_together") {  // (r1, r2, x, s): both arms carry x onto s

@@ -135,7 +135,7 @@ std::vector<ObjectIndex> TabletopModel::onTop(const Arrangement& w, ObjectIndex 
 
 bool TabletopModel::holds(const Arrangement& w, ObjectIndex arm, ObjectIndex x) const {
   const Place& p = w.place[x];
-  return p.kind == Place::Kind::Held && std::count(p.holders.begin(), p.holders.end(), arm) > 0;
+  return std::count(p.holders.begin(), p.holders.end(), arm) > 0;
 }
 
 bool TabletopModel::handEmpty(const Arrangement& w, ObjectIndex arm) const {
@@ -189,10 +189,11 @@ State TabletopModel::encode(const Arrangement& w) const {
   };
   for (ObjectIndex x = 0; x < size(); ++x) {
     const Place& p = w.place[x];
-    if (p.kind == Place::Kind::On) add(v_.on, {x, p.where});
-    if (p.kind == Place::Kind::In) add(v_.in, {x, p.where});
-    if (p.kind == Place::Kind::Held)
-      for (ObjectIndex arm : p.holders) add(v_.holding, {arm, x});
+    // As the physics senses it: an object a hand grips where it stands rests on nothing, and
+    // leaves its support clear (runtime/sense: resting_on and nothing_on skip held objects).
+    if (p.kind == Place::Kind::On && p.holders.empty()) add(v_.on, {x, p.where});
+    if (p.kind == Place::Kind::In && p.holders.empty()) add(v_.in, {x, p.where});
+    for (ObjectIndex arm : p.holders) add(v_.holding, {arm, x});
     if (isArm(x)) {
       if (handEmpty(w, x)) add(v_.hand_empty, {x});
       if (v_.in_reach != kNone)
@@ -200,7 +201,10 @@ State TabletopModel::encode(const Arrangement& w) const {
           if (!isArm(o) && reaches(w, x, o)) add(v_.in_reach, {x, o});
       continue;
     }
-    if (isSupport(x) && clear(w, x)) add(v_.clear, {x});
+    const std::vector<ObjectIndex> on = onTop(w, x);
+    if (isSupport(x) && std::all_of(on.begin(), on.end(),
+                                    [&](ObjectIndex y) { return !w.place[y].holders.empty(); }))
+      add(v_.clear, {x});
     if (hasDoor(x)) add(w.open[x] ? v_.is_open : v_.is_closed, {x});
     if (isSwitchable(x)) add(w.on[x] ? v_.switched_on : v_.switched_off, {x});
     if (isVessel(x)) add(w.level[x] == 2 ? v_.full : w.level[x] == 1 ? v_.half : v_.empty, {x});
