@@ -336,7 +336,16 @@ std::size_t ContextualProposer::seekAchiever(GroundingContext& ctx, std::uint32_
   for (const Option& o : options) {
     if (!adding.empty() && (!adding.count(o.schema) || addedAsElsewhere(o))) continue;
     SchemaState& s = ctx.schemas[o.schema];
-    if (contains(s.required_add, o.lifted) || contains(s.refused_add, o.lifted)) continue;
+    if (contains(s.required_add, o.lifted)) continue;
+    // Refused of the schema as a whole, the literal may still be the effect of one type of a
+    // parameter, once verification's trials gave the other types their chance (In(x, c) of
+    // PutInside_fixture, which the tables among its fixtures never have): the copy of that type
+    // is another hypothesis.
+    if (contains(s.refused_add, o.lifted)) {
+      if (std::optional<std::size_t> n = requireAddOfType(ctx, o.schema, o.lifted, needed, set))
+        if (*n) return *n;
+      continue;
+    }
     std::optional<std::size_t> index = indexOf(s.space, o.lifted);
     bool seen = false;
     for (const LiftedTrial& t : ctx.lifted(o.schema))
@@ -486,7 +495,6 @@ std::optional<std::size_t> ContextualProposer::requireAddOfType(GroundingContext
   if (!e) return std::nullopt;
   const std::string name = s.schema.name(ctx.domain);
   const std::string type = ctx.domain.nameOf(ctx.domain.types[e->type].name);
-  ctx.trace("typed effect " + e->evidence);
   std::vector<std::size_t> fitting;
   for (std::size_t id : s.trials) {
     const TrialRecord& r = ctx.log[id];
@@ -497,6 +505,7 @@ std::optional<std::size_t> ContextualProposer::requireAddOfType(GroundingContext
   const std::string param = ctx.domain.nameOf(s.schema.decl.params[e->param].name);
   std::optional<std::uint32_t> copy = addTypedCopy(ctx, schema, e->param, e->type);
   if (!copy) return std::nullopt;
+  ctx.trace("typed effect " + e->evidence);
   const std::uint32_t added = *copy;  // `s` dangles from here on
   ctx.schemas[added].trials = std::move(fitting);
   // Its situation may need a parameter of its own: the original's was learned from trials of
@@ -520,10 +529,13 @@ std::size_t ContextualProposer::requireAdd(GroundingContext& ctx, std::uint32_t 
   required.push_back(lifted);
   std::string why;
   std::optional<ActionModel> m;
+  std::vector<Refinement> written_changes;  // reported once the model is proposed
   if (s.schema.hasHoles()) {
     m = inducedModel(ctx, schema, required, &why);
   } else {
-    // A written model that lacks an effect its policy has: add it, if the trials agree.
+    // A written model that lacks an effect its policy has: add it, if the trials agree. The adds
+    // induced with it replace the written ones: one the trials never showed goes (a pour said to
+    // fill the cup, which leaves it half full), and the report says so.
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) return 0;
     Schema as_hole = s.schema;
@@ -537,16 +549,31 @@ std::size_t ContextualProposer::requireAdd(GroundingContext& ctx, std::uint32_t 
     m->add = ind.model->add;
     canonicalize(*m);
     why = "planning needs " + ctx.domain.toString(needed, set);
-    ctx.refinements.push_back({s.schema.name(ctx.domain), "added add effect",
-                               literalText(ctx.domain, s.schema.decl, lifted),
+    const std::string name = s.schema.name(ctx.domain);
+    written_changes.push_back({name, "added add effect", literalText(ctx.domain, s.schema.decl, lifted),
                                "a task needs " + ctx.domain.toString(needed, set) +
                                    " and the policy made it true in its trials",
                                ctx.cycle});
+    for (const Literal& a : current->add) {
+      if (contains(m->add, a)) continue;
+      const std::optional<std::size_t> index = indexOf(s.space, a);
+      std::size_t from_false = 0, made_true = 0;
+      for (const LiftedTrial& t : ctx.lifted(schema)) {
+        if (!index || !t.ran() || t.start[*index]) continue;
+        ++from_false;
+        made_true += t.end[*index];
+      }
+      written_changes.push_back({name, "removed add effect", literalText(ctx.domain, s.schema.decl, a),
+                                 name + " made it true in " + fraction(made_true, from_false) +
+                                     " trials that ran through from starts where it was false",
+                                 ctx.cycle});
+    }
   }
   if (!m) return 0;
   // A model rejected before is not proposed: the literal is not required of the schema then,
   // so that it is asked again once the evidence gives another model (a stale delete learned).
   if (!ctx.propose(schema, *m, "planning needs " + ctx.domain.toString(needed, set))) return 0;
+  for (Refinement& r : written_changes) ctx.refinements.push_back(std::move(r));
   ctx.schemas[schema].required_add = required;
   return 1;
 }

@@ -58,7 +58,12 @@ bool ContextualProposer::relaxationTried(const GroundingContext& ctx, std::uint3
   ActionModel relaxed = model;
   erase(relaxed.pre, pre);
   const std::string text = ctx.text(schema, relaxed);
-  return std::find(s.rejected.begin(), s.rejected.end(), text) != s.rejected.end() ||
+  // A precondition refinement added to a written model was added because verification rejected
+  // the model without it; its starts seldom tell the types it matters for apart (Place's Clear(s)
+  // for cups, not for tables), so that rejection does not count as the experiment.
+  const bool refined_into_written = !s.schema.decl.pre.hole && !contains(s.schema.given().pre, pre);
+  return (!refined_into_written &&
+          std::find(s.rejected.begin(), s.rejected.end(), text) != s.rejected.end()) ||
          std::find(s.relaxations.begin(), s.relaxations.end(), text) != s.relaxations.end();
 }
 
@@ -496,7 +501,9 @@ std::size_t ContextualProposer::relaxDeadPreconditions(GroundingContext& ctx, st
 // order a plan needs them (a base that only drives with an empty hand cannot carry anything
 // anywhere). Ask the planner instead: the precondition whose removal plans the most tasks more
 // is tried without, from starts where it is false. Preconditions an action consumes (del) and
-// literals the user wrote stay.
+// literals the user wrote stay; one refinement added to a written model is a hypothesis too
+// (Place's Clear(s), learned from a cup with a carton on it, keeps the carton from going back to
+// its table beside the cup).
 std::size_t ContextualProposer::relaxWhatIf(GroundingContext& ctx, const PlanCheck& check,
                                             std::size_t& budget, std::size_t attempts) {
   if (budget < 2 * kTargetedTrials || !check.domain) return 0;
@@ -509,10 +516,10 @@ std::size_t ContextualProposer::relaxWhatIf(GroundingContext& ctx, const PlanChe
   for (std::size_t k = 0; k < check.action_schema.size(); ++k) {
     const std::uint32_t schema = check.action_schema[k];
     const SchemaState& s = ctx.schemas[schema];
-    if (!s.schema.decl.pre.hole) continue;
     const ActionModel* current = currentModel(ctx, schema);
     if (!current) continue;
     for (const Literal& l : current->pre) {
+      if (!s.schema.decl.pre.hole && contains(s.schema.given().pre, l)) continue;
       if (relaxationTried(ctx, schema, *current, l)) continue;
       // Asked once per round: every failed task of the round asks the same question.
       const std::string question = std::to_string(k) + " " + literalText(ctx.domain, s.schema.decl, l);

@@ -118,11 +118,11 @@ std::vector<StaleBelief> staleBeliefs(const GroundingContext& ctx, std::uint32_t
   return out;
 }
 
-namespace {
-
 std::string fraction(std::size_t a, std::size_t b) {
   return std::to_string(a) + "/" + std::to_string(b);
 }
+
+namespace {
 
 bool mentionsPredicate(const ActionModel& m, model::PredicateId p) {
   for (const auto* clause : {&m.pre, &m.add, &m.del})
@@ -291,10 +291,11 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
   }
   if (bad.empty() || decl.params.empty()) return out;
   // A contrast needs a few consistent trials; with one or none, some literal separates them from
-  // the failures by chance. Then only the model's own word makes a hypothesis: a literal it
-  // deletes without requiring (so it expects it to hold) that was false at the start of every
-  // failure. The refined model's verification tests it from starts where it holds. (A two-arm
-  // action whose second grasp is rare in random starts may fail in every trial for want of it.)
+  // the failures by chance. Then only the model's own word makes a hypothesis: literals it
+  // deletes without requiring (so it expects them to hold), one of which was false at the start
+  // of each failure. The refined model's verification tests them from starts where they hold.
+  // (A two-arm action whose second grasp is rare in random starts may fail in every trial for
+  // want of it.)
   const bool thin = good.size() < 2;
   std::string lifted_head = ctx.domain.nameOf(decl.name) + "(";
   for (std::size_t i = 0; i < decl.params.size(); ++i)
@@ -340,7 +341,6 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
           for (std::size_t b = 0; b < bad.size(); ++b)
             if (!excluded[b] && start_bad[b][l] == negated) ++removes;
           if (removes == 0) continue;
-          if (thin && removes < left) continue;
           // Positive literals first (a negated one is a last resort), then literals of
           // predicates the model already talks about, then the one that explains the most.
           int preference = (negated ? 0 : 4) + (mentionsPredicate(next, cand.predicate) ? 2 : 0);
@@ -373,6 +373,9 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
       if (thin) evidence += "; the model deletes " + text + " without requiring it";
       out.push_back({lit, evidence});
     }
+    // On thin evidence, only literals that together were false at the start of every failure
+    // (the second arm's grip in some, the surface's being clear in the others).
+    if (thin && std::count(excluded.begin(), excluded.end(), false) > 0) out.clear();
   }
 
   return out;

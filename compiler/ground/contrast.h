@@ -12,6 +12,9 @@
 
 namespace btgc::ground {
 
+// "9/9": how evidence texts count trials.
+std::string fraction(std::size_t a, std::size_t b);
+
 // Per trial of the schema, the verdict against `model` (for the refiner and the statistics).
 struct JudgedTrial {
   const TrialRecord* record = nullptr;
@@ -74,8 +77,8 @@ bool breaksWhileRunning(const GroundingContext& ctx, const ActionModel& model,
 // the start of inconsistent ones, chosen greedily until no inconsistent trial would still start
 // where pre holds. Each comes with its evidence ("Stack(r, x, s) ended consistent in 9/9 trials
 // where Clear(s) held at the start and in 0/7 where it did not"). With fewer than two consistent
-// trials the only candidate is a literal the model deletes without requiring, false at the start
-// of every inconsistent trial (a hypothesis for verification to test).
+// trials the only candidates are literals the model deletes without requiring which together were
+// false at the start of every inconsistent trial (a hypothesis for verification to test).
 struct PreconditionEvidence {
   model::Literal literal;
   std::string evidence;

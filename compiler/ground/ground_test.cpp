@@ -4,14 +4,17 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "compiler/ground/grounding_context.h"
 #include "compiler/ground/schema.h"
 #include "compiler/ground/testing/ground_test_util.h"
 #include "compiler/ground/testing/tabletop_world.h"
+#include "compiler/ground/trial_pool.h"
 
 namespace btgc::ground {
 namespace {
@@ -281,6 +284,10 @@ TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rul
       // the put into an open oven, asked for In(x, c), gave way before verification to the put
       // onto a closed one, which plans no more tasks and adds no In
       {"cook_meal_holes.btg", 6, "a candidate gives way only to a model that adds what it was asked"},
+      // the written Place gained Clear(s) from a cup with a carton on it, after the model
+      // without it was rejected; the hard task puts the carton back on its table beside the
+      // cup: that refinement is relaxed, and a copy for places goes without it
+      {"pour_defects.btg", 1, "a precondition refinement added to a written model can be relaxed"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;
@@ -355,6 +362,46 @@ TEST_CASE("no grounded action needs a precondition its policy breaks before its 
       }
     }
   }
+}
+
+// A runner as slow as the physics: each trial takes `seconds` of wall time.
+class SlowRunner : public TrialRunner {
+ public:
+  SlowRunner(TrialRunner& inner, double seconds) : inner_(inner), seconds_(seconds) {}
+  TrialResult run(const TrialRequest& request) override {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds_));
+    return inner_.run(request);
+  }
+  bool senses(model::PredicateId p) const override { return inner_.senses(p); }
+  std::string name() const override { return "slow"; }
+
+ private:
+  TrialRunner& inner_;
+  double seconds_;
+};
+
+TEST_CASE("the wall-time budget stops the trials of a round, not only the rounds") {
+  // Before, the budget was read between rounds only: a round of relaxations in Simbody ran
+  // 9 minutes past it. At 50 ms a trial, a 0.12 s budget ends inside the first round of 8
+  // probes; the trials left of it are skipped, and their starts are not taken for unrealizable.
+  auto d = checkText(exampleText("blocks_holes.btg"));
+  TabletopWorld world(*d);
+  FakeTrialRunner fake(world);
+  SlowRunner slow(fake, 0.05);
+  GroundOptions options;
+  options.seed = 1;
+  options.budget_seconds = 0.12;
+  GroundResult r = Ground(*d, slow, options);
+  CHECK(r.interrupted);
+  CHECK(r.stopped_by == "budget");
+  std::size_t ran = 0, skipped = 0;
+  for (const TrialRecord& t : r.trial_log) {
+    const std::vector<std::string>& p = t.result.problems;
+    if (std::find(p.begin(), p.end(), std::string(kInterrupted)) != p.end()) ++skipped;
+    else ++ran;
+  }
+  CHECK(ran < 8);
+  CHECK(skipped > 0);
 }
 
 TEST_CASE("every example variant grounds to a result, whatever the seed (no crash, no hang)") {

@@ -231,6 +231,10 @@ std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& pla
   }
   std::atomic<bool> never{false};
   TrialPoolOptions pool_options{options.jobs, options.stop ? options.stop : &never};
+  if (options.budget_seconds > 0)
+    pool_options.deadline =
+        start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(options.budget_seconds));
   std::vector<TrialResult> results = runTrials(runner, requests, pool_options);
 
   std::vector<std::size_t> ids;
@@ -249,7 +253,9 @@ std::vector<std::size_t> GroundingContext::run(const std::vector<TrialPlan>& pla
     const TrialRecord& stored = log.back();
     schemas[stored.schema].trials.push_back(stored.id);
     ids.push_back(stored.id);
-    if (!stored.result.realized)
+    const bool skipped = std::find(stored.result.problems.begin(), stored.result.problems.end(),
+                                   std::string(kInterrupted)) != stored.result.problems.end();
+    if (!stored.result.realized && !skipped)  // a skipped trial says nothing of its start
       for (const model::GroundLiteral& l : requests[i].start)
         unrealized.insert({stored.task_set, toAtom(l), l.negated});
     if (stored.result.realized) {

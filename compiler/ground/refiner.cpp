@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <map>
 
+#include "compiler/ground/contrast.h"
+
 namespace btgc::ground {
 
 using model::Literal;
 using model::Term;
 
 namespace {
-
-std::string fraction(std::size_t a, std::size_t b) {
-  return std::to_string(a) + "/" + std::to_string(b);
-}
 
 // The trials the refinement reasons about, judged against `model`: this template's with the
 // incumbent hyperparameters when there is one (so that a bad setting is not mistaken for a

@@ -4,8 +4,9 @@
 // - Missing precondition: the start states of consistent and inconsistent trials are
 //   contrasted; a literal over the parameters that held at the start of every consistent trial
 //   and was false at the start of inconsistent ones is added (greedily, until no inconsistent
-//   trial is left applicable). With fewer than two consistent trials, only a literal the model
-//   deletes without requiring, false at the start of every failure, is added (contrast.h).
+//   trial is left applicable). With fewer than two consistent trials, only literals the model
+//   deletes without requiring, which together were false at the start of every failure, are
+//   added (contrast.h).
 // - Stale belief: an atom the policy makes false in most consistent trials but the model does
 //   not delete is added to del, with `_` for an object the action does not bind
 //   (`del: On(x, _)`).

@@ -315,6 +315,60 @@ tasks Storage {
   CHECK_FALSE(guessed);
 }
 
+// With one consistent trial, the literals the model deletes without requiring may each explain
+// some of the failures: the lifts the second arm was not on, and those onto a block another
+// stood on (the box lands on the top one). Together they explain all; one alone none.
+TEST_CASE("two-arm Lift that succeeded once: the deleted literals that together explain the failures") {
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain storage;
+import "std/household.btg";
+import "std/dual_arm.btg";
+action Lift(a: arm, b: arm, x: bin, s: surface) {
+  pre: Holding(a, x), InReach(a, s), InReach(b, s);
+  add: On(x, s), HandEmpty(a), HandEmpty(b);
+  del: Holding(a, x), Holding(b, x), Clear(s);
+  policy: dual_place;
+}
+tasks Storage {
+  objects left, right: arm;
+  objects box: bin;
+  objects lego, other: block;
+  objects table: place;
+  init: HandEmpty(left), HandEmpty(right), On(box, table), On(lego, table), On(other, table),
+        InReach(left, table), InReach(right, table);
+  task hard: goal On(box, lego);
+}
+)");
+  HandRun run(*domain);  // a bin is heavy: one arm cannot carry it
+  GroundingContext& ctx = run.ctx;
+  const std::uint32_t lift = 0;
+  const model::ActionSchema& decl = ctx.schemas[lift].schema.decl;
+  const model::ObjectIndex left = run.object("left"), right = run.object("right"),
+                           box = run.object("box"), lego = run.object("lego"),
+                           other = run.object("other"), table = run.object("table");
+  auto liftFrom = [&](bool both_hold, bool lego_clear) {
+    std::vector<model::GroundLiteral> start = {
+        run.atom("Holding", {left, box}), run.atom("InReach", {left, table}),
+        run.atom("InReach", {right, table}), run.atom("On", {lego, table}),
+        both_hold ? run.atom("Holding", {right, box}) : run.atom("HandEmpty", {right}),
+        lego_clear ? run.atom("On", {other, table}) : run.atom("On", {other, lego})};
+    TrialPlan p = run.trial(lift, {left, right, box, lego}, std::move(start));
+    p.randomize_others = true;  // the rest as it follows (reach, Clear)
+    return p;
+  };
+  ctx.run({liftFrom(false, true), liftFrom(false, true), liftFrom(true, false),
+           liftFrom(true, false), liftFrom(true, true)});
+  VerificationOutcome outcome;
+  outcome.policy = decl.policies.front();
+  RefinementProposal r = refine(ctx, lift, ctx.schemas[lift].schema.given(), outcome);
+  INFO(r.why);
+  REQUIRE(r.model);
+  const std::string text = modelText(ctx.domain, decl, *r.model);
+  INFO(text);
+  CHECK(text.find("Holding(b, x)") < text.find("add:"));
+  CHECK(text.find("Clear(s)") < text.find("add:"));
+}
+
 // A pick clears the table only where nothing else stands on it. The model that says it always
 // does is contradicted by the trials with a second block beside x; no literal over the
 // parameters tells them apart, but the other block on s (On(_, s)) does.
@@ -478,7 +532,10 @@ action PutInside(r: arm, x: movable, c: surface) { pre: ?; add: ?; del: ?; polic
 TEST_CASE("a copy narrowed to a type is split again for an effect of a narrower type") {
   // PutInside_fixture (split off PutInside for fixtures) puts onto tables and into cabinets.
   // A task needs In(book, cabinet): the copy's copy for containers is asked for it, named after
-  // the original; IsOpen(c) is a literal of that copy only (c: fixture has none).
+  // the original; IsOpen(c) is a literal of that copy only (c: fixture has none). Also when the
+  // whole schema was refused In(x, c) before (asked for it before the tables had their trials,
+  // its verification failed: Tidy Home from absent models, in Simbody): the copy is another
+  // hypothesis.
   std::shared_ptr<const model::Domain> domain = checkText(R"(
 domain tidy;
 import "std/household.btg";
@@ -516,6 +573,13 @@ action PutInside_fixture(r: arm, x: movable, c: fixture) { pre: ?; add: ?; del: 
   ctx.schemas[put].candidate = *onto;
   const PlanCheck check = planAll(ctx, ModelSet::WithCandidates);
   REQUIRE(check.failed.size() == 1);
+  SUBCASE("asked for the first time") {}
+  SUBCASE("refused of the whole schema before") {
+    for (const model::Literal& l : ctx.schemas[put].space.literals)
+      if (literalText(ctx.domain, ctx.schemas[put].schema.decl, l) == "In(x, c)")
+        ctx.schemas[put].refused_add.push_back(l);
+    REQUIRE(ctx.schemas[put].refused_add.size() == 1);
+  }
   std::unique_ptr<ModelProposer> proposer = makeContextualProposer();
   proposer->propose(ctx, &check);
   const SchemaState& c = ctx.schemas[run.schema("PutInside_container")];

@@ -10,10 +10,10 @@ namespace btgc::ground {
 namespace {
 
 TrialResult runOne(TrialRunner& runner, const TrialRequest& request,
-                   const std::atomic<bool>* stop) {
+                   const TrialPoolOptions& options) {
   TrialResult result;
-  if (stop && stop->load()) {
-    result.problems.push_back("interrupted");
+  if ((options.stop && options.stop->load()) || std::chrono::steady_clock::now() > options.deadline) {
+    result.problems.push_back(kInterrupted);
     return result;
   }
   auto start = std::chrono::steady_clock::now();
@@ -37,7 +37,7 @@ std::vector<TrialResult> runTrials(TrialRunner& runner, const std::vector<TrialR
                                                   static_cast<unsigned>(requests.size())));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < requests.size(); ++i)
-      results[i] = runOne(runner, requests[i], options.stop);
+      results[i] = runOne(runner, requests[i], options);
     return results;
   }
   std::atomic<std::size_t> next{0};
@@ -45,7 +45,7 @@ std::vector<TrialResult> runTrials(TrialRunner& runner, const std::vector<TrialR
   for (unsigned j = 0; j < jobs; ++j)
     workers.emplace_back([&] {
       for (std::size_t i = next++; i < requests.size(); i = next++)
-        results[i] = runOne(runner, requests[i], options.stop);
+        results[i] = runOne(runner, requests[i], options);
     });
   for (std::thread& t : workers) t.join();
   return results;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <vector>
 
 #include "compiler/ground/trial.h"
@@ -12,10 +13,15 @@ namespace btgc::ground {
 
 struct TrialPoolOptions {
   unsigned jobs = 1;
-  // Set from another thread (Ctrl-C, a budget): trials not yet started are skipped and come back
-  // unrealized with the problem "interrupted".
+  // Set from another thread (Ctrl-C): trials not yet started are skipped and come back
+  // unrealized with the problem "interrupted". So are those not started by the deadline (the
+  // wall-time budget: a round of trials must not run on past it).
   const std::atomic<bool>* stop = nullptr;
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
+
+// The problem of a trial skipped for a stop or the deadline.
+inline constexpr const char* kInterrupted = "interrupted";
 
 std::vector<TrialResult> runTrials(TrialRunner& runner, const std::vector<TrialRequest>& requests,
                                    const TrialPoolOptions& options);
