@@ -1,6 +1,7 @@
 // The paper's three grounding experiments, reproduced with btgc ground (bench/ground/run.sh):
 //   table1  model proposal: ASR, CSR and FC per task set, without and with planning contexts,
-//           for the models left as holes and for no models at all (examples/<set>_{holes,bare})
+//           for the models left as holes and for no models at all (examples/<set>_{holes,bare});
+//           `--inputs defects` also for the models written with defects (<set>_defects)
 //   table2  policy sampling: consistent executions of Pick, Place, Open, Close and Toggle, one
 //           blind draw of the hyperparameters vs up to three draws guided by execution contexts
 //   table3  cross-level refinement: the five defects of Table 3 (examples/*_defects.btg),
@@ -156,9 +157,11 @@ Cell groundSeeds(Example& e, const Args& args, bool contexts) {
 
 int table1(const Args& args) {
   for (const std::string& input : args.inputs) {
+    const char* models = input == "holes"     ? "left as holes"
+                         : input == "defects" ? "written with defects"
+                                              : "absent";
     std::printf("\nTable 1: high-level model proposal, action models %s (%s world, %d seeds)\n",
-                input == "holes" ? "left as holes" : "absent", args.sim ? "Simbody" : "symbolic",
-                args.seeds);
+                models, args.sim ? "Simbody" : "symbolic", args.seeds);
     std::printf("%-10s %5s %5s %5s  %-18s %-16s %4s  %7s %7s\n", "Task set", "Acts", "Conds",
                 "Steps", "ASR (w/o -> w)", "CSR (w/o -> w)", "FC", "trials", "time/s");
     Cell total_wo, total_w;
@@ -373,6 +376,6 @@ int main(int argc, char** argv) {
   if (args.table == "table3") return table3(args);
   std::fprintf(stderr,
                "usage: btgc_bench_ground table1|table2|table3 [--seeds N] [--world symbolic|sim]\n"
-               "       [--jobs N] [--sets cover,blocks,...] [--inputs holes,bare]\n");
+               "       [--jobs N] [--sets cover,blocks,...] [--inputs holes,bare,defects]\n");
   return 2;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The paper's grounding experiments, one command each (averaged over 10 seeds by default):
-#   bench/ground/run.sh table1 [--world symbolic|sim] [--seeds N] [--sets cover,blocks] [--inputs holes,bare]
+#   bench/ground/run.sh table1 [--world symbolic|sim] [--seeds N] [--sets cover,blocks] [--inputs holes,bare,defects]
 #   bench/ground/run.sh table2 [--seeds N]
 #   bench/ground/run.sh table3 [--world symbolic|sim] [--seeds N]
 # BUILD=dir selects another build directory; JOBS the build's parallelism.
