@@ -1,7 +1,8 @@
 // The paper's three grounding experiments, reproduced with btgc ground (bench/ground/run.sh):
 //   table1  model proposal: ASR, CSR and FC per task set, without and with planning contexts,
 //           for the models left as holes and for no models at all (examples/<set>_{holes,bare});
-//           `--inputs defects` also for the models written with defects (<set>_defects)
+//           `--inputs defects` also for the models written with defects (<set>_defects), `full`
+//           for the models written in full (<set>.btg)
 //   table2  policy sampling: consistent executions of Pick, Place, Open, Close and Toggle, one
 //           blind draw of the hyperparameters vs up to three draws guided by execution contexts
 //   table3  cross-level refinement: the five defects of Table 3 (examples/*_defects.btg),
@@ -159,6 +160,7 @@ int table1(const Args& args) {
   for (const std::string& input : args.inputs) {
     const char* models = input == "holes"     ? "left as holes"
                          : input == "defects" ? "written with defects"
+                         : input == "full"    ? "written in full"
                                               : "absent";
     std::printf("\nTable 1: high-level model proposal, action models %s (%s world, %d seeds)\n",
                 models, args.sim ? "Simbody" : "symbolic", args.seeds);
@@ -166,7 +168,8 @@ int table1(const Args& args) {
                 "Steps", "ASR (w/o -> w)", "CSR (w/o -> w)", "FC", "trials", "time/s");
     Cell total_wo, total_w;
     for (const std::string& set : args.sets) {
-      std::unique_ptr<Example> e = Example::load(set + "_" + input, args.sim);
+      // The full models are the example itself (blocks.btg), the other inputs its variants.
+      std::unique_ptr<Example> e = Example::load(input == "full" ? set : set + "_" + input, args.sim);
       if (!e) {
         std::printf("%-10s (skipped: %s)\n", set.c_str(),
                     args.sim ? "no scene to simulate yet" : "does not load");
@@ -376,6 +379,6 @@ int main(int argc, char** argv) {
   if (args.table == "table3") return table3(args);
   std::fprintf(stderr,
                "usage: btgc_bench_ground table1|table2|table3 [--seeds N] [--world symbolic|sim]\n"
-               "       [--jobs N] [--sets cover,blocks,...] [--inputs holes,bare,defects]\n");
+               "       [--jobs N] [--sets cover,blocks,...] [--inputs holes,bare,defects,full]\n");
   return 2;
 }

@@ -381,4 +381,55 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
   return out;
 }
 
+std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx,
+                                                     std::uint32_t schema, const ActionModel& model,
+                                                     const std::vector<JudgedTrial>& judged) {
+  const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
+  auto typeOf = [&](const JudgedTrial& j, std::uint32_t p) {
+    return ctx.taskSet(j.record->task_set).objects.at(j.record->binding.at(p)).type;
+  };
+  for (std::uint32_t p = 0; p < decl.params.size(); ++p) {
+    if (!decl.params[p].type.is_object) continue;
+    // The narrowest type every failure bound to p.
+    std::optional<model::TypeId> common;
+    for (const JudgedTrial& j : judged) {
+      if (!j.verdict.applicable || j.verdict.consistent) continue;
+      model::TypeId t = typeOf(j, p);
+      if (common)
+        while (t != model::kNone && !ctx.domain.isSubtype(*common, t)) t = ctx.domain.types[t].parent;
+      common = t;
+    }
+    if (!common || *common == model::kNone || *common == decl.params[p].type.object_type) continue;
+    std::vector<JudgedTrial> of_type;
+    std::size_t others = 0;
+    for (const JudgedTrial& j : judged) {
+      if (!j.verdict.applicable) continue;
+      if (ctx.domain.isSubtype(typeOf(j, p), *common)) {
+        of_type.push_back(j);
+      } else {
+        ++others;  // consistent: every failure bound a `common`
+      }
+    }
+    // One consistent trial of another type is enough to ask: the relaxation that frees the other
+    // types runs trials of its own from starts where the literal is false.
+    const auto consistent_of_type = static_cast<std::size_t>(std::count_if(
+        of_type.begin(), of_type.end(), [](const JudgedTrial& j) { return j.verdict.consistent; }));
+    if (others == 0 || consistent_of_type < 2) continue;
+    // A hypothesis on part of the evidence: only positive literals (not Clear(s) from three
+    // trials of one type said "the surface left must be occupied").
+    std::vector<PreconditionEvidence> found = missingPreconditions(ctx, schema, model, of_type);
+    if (found.empty() || std::any_of(found.begin(), found.end(), [](const PreconditionEvidence& e) {
+          return e.literal.negated;
+        }))
+      continue;
+    const std::string param = ctx.domain.nameOf(decl.params[p].name);
+    for (PreconditionEvidence& e : found)
+      e.evidence += " (of the trials where " + param + " was a " +
+                    ctx.domain.nameOf(ctx.domain.types[*common].name) + "; the " +
+                    std::to_string(others) + " where it was another type were all consistent)";
+    return found;
+  }
+  return {};
+}
+
 }  // namespace btgc::ground

@@ -88,4 +88,15 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
                                                        const ActionModel& model,
                                                        const std::vector<JudgedTrial>& judged);
 
+// When no literal separates the failures from all consistent trials: one that does among the
+// trials where a parameter was bound to a narrower type, the narrowest that every failure bound,
+// while each trial binding another type was consistent (at least one did, and at least two of
+// that type were consistent; positive literals only). Place(r, x, s) onto a carton with a cup on
+// it sets x on the cup, and Clear(s) says so; onto a table with things on it, x lands on the
+// table. Added to the whole model, the literal keeps the action off tables that are not clear
+// until a relaxation frees the other types in a copy narrowed to theirs (contextual_relaxation).
+std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx,
+                                                     std::uint32_t schema, const ActionModel& model,
+                                                     const std::vector<JudgedTrial>& judged);
+
 }  // namespace btgc::ground

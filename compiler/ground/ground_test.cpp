@@ -22,6 +22,7 @@ namespace {
 using testing::blocksWith;
 using testing::checkText;
 using testing::coverWith;
+using testing::exampleText;
 using testing::FakeTrialRunner;
 using testing::TabletopWorld;
 
@@ -190,13 +191,6 @@ action Stack(r: arm, x: block, s: block) {
   CHECK(std::find(completed.begin(), completed.end(), "InReach(panda, a)") != completed.end());
 }
 
-std::string exampleText(const std::string& name) {
-  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_CASE("a written wildcard is of the kind the action's other literal of its predicate names") {
   // tidy_home_defects.btg: MoveTo(r, s: fixture) adds InReach(r, s) and deletes InReach(r, _),
   // the fixture the base leaves. The reach of the object in the hand travels with the base; it
@@ -288,6 +282,9 @@ TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rul
       // without it was rejected; the hard task puts the carton back on its table beside the
       // cup: that refinement is relaxed, and a copy for places goes without it
       {"pour_defects.btg", 1, "a precondition refinement added to a written model can be relaxed"},
+      // the written Place, without Clear(s), fails onto a carton with a cup on it and works onto
+      // tables, which are never clear: Clear(s) separates the vessels' failures only
+      {"pour.btg", 9, "a literal that separates the failures of one type is added"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;

@@ -993,6 +993,22 @@ action Place(r: arm, x: movable, s: surface) {
   CHECK(g.result.feedback_cycles == 0);
 }
 
+TEST_CASE("a literal that separates the failures of one type only is added, then freed for the others") {
+  // The written Place of pour.btg has no Clear(s). Placed onto a carton with a cup on it, the
+  // other carton lands on the cup; onto a table (which is never clear) it lands on the table.
+  // No literal separates the failures from every consistent trial, but among the vessels
+  // Clear(s) does. With it, Place cannot set anything down on a table, which the hard task
+  // needs: a relaxation frees the tables in a copy narrowed to places.
+  Grounded g = ground(testing::exampleText("pour.btg"), {}, 9);
+  INFO(g.refinements());
+  CHECK(g.refined("Place", "added precondition", "Clear(s)"));
+  CHECK(g.refined("Place", "specialized", "Place_place (s: place) without Clear(s)"));
+  CHECK(g.action("Place").status == ActionStatus::Verified);
+  CHECK(g.action("Place_place").status == ActionStatus::Verified);
+  CHECK(g.result.complete);
+  CHECK(g.result.consistent);
+}
+
 TEST_CASE("Pick without InReach: the precondition is added for the object out of reach") {
   std::string blocks = testing::blocksWith("");
   std::string world = blocks.substr(0, blocks.find("tasks Blocks"));  // the scene, not the tasks

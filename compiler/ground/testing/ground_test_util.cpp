@@ -1,5 +1,6 @@
 #include "compiler/ground/testing/ground_test_util.h"
 
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,6 +82,14 @@ tasks Cover in marked_table {
 }  // namespace
 
 std::string blocksWith(const std::string& actions) { return std::string(kBlocksWorld) + actions; }
+
+std::string exampleText(const std::string& name) {
+  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/" + name);
+  if (!in) throw std::runtime_error("no example " + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 std::string coverWith(const std::string& actions) { return std::string(kCoverWorld) + actions; }
 
 }  // namespace btgc::ground::testing
