@@ -280,7 +280,8 @@ bool breaksWhileRunning(const GroundingContext& ctx, const ActionModel& model, c
 std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
                                                        std::uint32_t schema,
                                                        const ActionModel& model,
-                                                       const std::vector<JudgedTrial>& judged) {
+                                                       const std::vector<JudgedTrial>& judged,
+                                                       bool every_failure) {
   std::vector<PreconditionEvidence> out;
   const SchemaState& s = ctx.schemas.at(schema);
   const model::ActionSchema& decl = s.schema.decl;
@@ -375,7 +376,8 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
     }
     // On thin evidence, only literals that together were false at the start of every failure
     // (the second arm's grip in some, the surface's being clear in the others).
-    if (thin && std::count(excluded.begin(), excluded.end(), false) > 0) out.clear();
+    if ((thin || every_failure) && std::count(excluded.begin(), excluded.end(), false) > 0)
+      out.clear();
   }
 
   return out;
@@ -383,7 +385,8 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
 
 std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx,
                                                      std::uint32_t schema, const ActionModel& model,
-                                                     const std::vector<JudgedTrial>& judged) {
+                                                     const std::vector<JudgedTrial>& judged,
+                                                     bool every_failure) {
   const model::ActionSchema& decl = ctx.schemas.at(schema).schema.decl;
   auto typeOf = [&](const JudgedTrial& j, std::uint32_t p) {
     return ctx.taskSet(j.record->task_set).objects.at(j.record->binding.at(p)).type;
@@ -417,7 +420,7 @@ std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx
     if (others == 0 || consistent_of_type < 2) continue;
     // A hypothesis on part of the evidence: only positive literals (not Clear(s) from three
     // trials of one type said "the surface left must be occupied").
-    std::vector<PreconditionEvidence> found = missingPreconditions(ctx, schema, model, of_type);
+    std::vector<PreconditionEvidence> found = missingPreconditions(ctx, schema, model, of_type, every_failure);
     if (found.empty() || std::any_of(found.begin(), found.end(), [](const PreconditionEvidence& e) {
           return e.literal.negated;
         }))

@@ -79,6 +79,8 @@ bool breaksWhileRunning(const GroundingContext& ctx, const ActionModel& model,
 // where Clear(s) held at the start and in 0/7 where it did not"). With fewer than two consistent
 // trials the only candidates are literals the model deletes without requiring which together were
 // false at the start of every inconsistent trial (a hypothesis for verification to test).
+// `every_failure`: only literals that together explain every inconsistent trial (for evidence
+// pooled from several hyperparameter settings, where a bad setting may explain the rest).
 struct PreconditionEvidence {
   model::Literal literal;
   std::string evidence;
@@ -86,7 +88,8 @@ struct PreconditionEvidence {
 std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& ctx,
                                                        std::uint32_t schema,
                                                        const ActionModel& model,
-                                                       const std::vector<JudgedTrial>& judged);
+                                                       const std::vector<JudgedTrial>& judged,
+                                                       bool every_failure = false);
 
 // When no literal separates the failures from all consistent trials: one that does among the
 // trials where a parameter was bound to a narrower type, the narrowest that every failure bound,
@@ -97,6 +100,7 @@ std::vector<PreconditionEvidence> missingPreconditions(const GroundingContext& c
 // until a relaxation frees the other types in a copy narrowed to theirs (contextual_relaxation).
 std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx,
                                                      std::uint32_t schema, const ActionModel& model,
-                                                     const std::vector<JudgedTrial>& judged);
+                                                     const std::vector<JudgedTrial>& judged,
+                                                     bool every_failure = false);
 
 }  // namespace btgc::ground

@@ -285,6 +285,9 @@ TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rul
       // the written Place, without Clear(s), fails onto a carton with a cup on it and works onto
       // tables, which are never clear: Clear(s) separates the vessels' failures only
       {"pour.btg", 9, "a literal that separates the failures of one type is added"},
+      // PutIn without IsOpen(c): one trial was consistent with the incumbent setting, four with
+      // others, all into open containers; the five failures were all into closed ones
+      {"tidy_home_defects.btg", 28, "with one incumbent success, every setting's successes count"},
   };
   for (const Case& c : cases) {
     const std::string file = c.file, rule = c.rule;

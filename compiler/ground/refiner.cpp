@@ -14,9 +14,11 @@ namespace {
 
 // The trials the refinement reasons about, judged against `model`: this template's with the
 // incumbent hyperparameters when there is one (so that a bad setting is not mistaken for a
-// missing precondition). When fewer than two of those are consistent, the failures under every
-// setting count too: then the contrast only accepts a literal that explains every failure
-// (contrast.h), and more failures only make that harder.
+// missing precondition). When fewer than two of those are consistent, every setting's trials
+// count (*pooled): a literal must then hold at the start of each consistent one, whatever its
+// setting, and the literals must explain every failure (PutIn's one consistent trial with the
+// incumbent setting, beside four with others, all from open containers, and five failures from
+// closed ones).
 std::vector<JudgedTrial> policyTrials(const GroundingContext& ctx, std::uint32_t schema,
                                       const ActionModel& model, model::PolicyId policy) {
   std::vector<std::size_t> ids;
@@ -29,7 +31,7 @@ std::vector<JudgedTrial> policyTrials(const GroundingContext& ctx, std::uint32_t
 
 std::vector<JudgedTrial> evidenceTrials(const GroundingContext& ctx, std::uint32_t schema,
                                         const ActionModel& model,
-                                        const VerificationOutcome& outcome) {
+                                        const VerificationOutcome& outcome, bool* pooled) {
   std::vector<JudgedTrial> judged = policyTrials(ctx, schema, model, outcome.policy);
   auto incumbent = [&](const JudgedTrial& j) {
     return outcome.hyperparameters.empty() || j.record->hyperparameters == outcome.hyperparameters;
@@ -39,9 +41,10 @@ std::vector<JudgedTrial> evidenceTrials(const GroundingContext& ctx, std::uint32
   });
   judged.erase(std::remove_if(judged.begin(), judged.end(),
                               [&](const JudgedTrial& j) {
-                                return !incumbent(j) && (consistent >= 2 || j.verdict.consistent);
+                                return !incumbent(j) && consistent >= 2;
                               }),
                judged.end());
+  *pooled = consistent < 2 && !outcome.hyperparameters.empty();
   return judged;
 }
 
@@ -67,7 +70,8 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   const SchemaState& s = ctx.schemas.at(schema);
   const model::ActionSchema& decl = s.schema.decl;
   const std::string action = s.schema.name(ctx.domain);
-  std::vector<JudgedTrial> judged = evidenceTrials(ctx, schema, model, outcome);
+  bool pooled = false;
+  std::vector<JudgedTrial> judged = evidenceTrials(ctx, schema, model, outcome, &pooled);
   std::vector<const JudgedTrial*> good, bad;
   for (const JudgedTrial& j : judged) {
     if (!j.verdict.applicable) continue;
@@ -101,8 +105,9 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   }
 
   // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
-  std::vector<PreconditionEvidence> missing = missingPreconditions(ctx, schema, next, judged);
-  if (missing.empty() && !good.empty()) missing = typedPreconditions(ctx, schema, next, judged);
+  std::vector<PreconditionEvidence> missing =
+      missingPreconditions(ctx, schema, next, judged, pooled);
+  if (missing.empty() && !good.empty()) missing = typedPreconditions(ctx, schema, next, judged, pooled);
   for (const PreconditionEvidence& p : missing) {
     next.pre.push_back(p.literal);
     change("added precondition", literalText(ctx.domain, decl, p.literal), p.evidence);
