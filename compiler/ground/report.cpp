@@ -203,7 +203,9 @@ std::string trialLogJsonl(const GroundResult& r) {
               {"start", atoms(t.result.start)},
               {"end", atoms(t.result.end)},
               {"simulated_seconds", t.result.simulated_seconds},
-              {"wall_seconds", t.result.wall_seconds}};
+              {"wall_seconds", t.result.wall_seconds},
+              {"integrator_attempts", t.result.integrator_attempts},
+              {"peak_integrator_rate", t.result.peak_integrator_rate}};
     if (!t.result.realized) line["problems"] = t.result.problems;
     // While the policy ran: s after it started at which an atom first read false / true.
     auto times = [&](const std::vector<std::pair<Atom, double>>& v) {

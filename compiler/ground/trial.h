@@ -51,6 +51,11 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> errors;
   double simulated_seconds = 0;
   double wall_seconds = 0;
+  // The physics engine's effort while the policy ran (0 for a runner without one): attempted
+  // integrator steps, and the most per second of world time over a short window. Deterministic,
+  // unlike wall_seconds: the measure of a trial the physics crawled through.
+  long integrator_attempts = 0;
+  double peak_integrator_rate = 0;
   // While the policy ran, sensed at a behavior tree's tick period (s after the policy started):
   // when each atom of the start first read false, and each atom not in the start first read
   // true. A reactive tree re-checks an action's preconditions every tick and halts it when one

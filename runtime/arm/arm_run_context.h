@@ -23,6 +23,15 @@ struct ArmOptions {
   double blocked_joint_error = 0.2;     // rad of tracking error that means the arm is blocked
   double gripper_timeout = 2.0;         // s for open/close to finish
   double gripper_stall_time = 0.15;     // s without finger motion that ends open/close
+  // The physics stalls when bodies are pressed into each other so hard that the integrator
+  // takes ever smaller steps: a trial then crawls for many minutes of wall time through seconds
+  // of world time. Counting the integrator's attempted steps per second of world time catches it
+  // deterministically (a wall clock would make outcomes depend on the machine). Measured over
+  // windows of `stall_window` s of world time; 0 disables the check. In the Simbody sweeps of
+  // every example (session 17) ordinary trials peaked at 75,000 steps per second (two arms
+  // lifting a box), and the two that crawled at 1.34 and 1.37 million.
+  double stall_window = 0.5;
+  double max_integrator_rate = 150000;  // attempted steps per second of world time
 };
 
 // One robot's kinematics in the world: the chain from its URDF root to its TCP, and where the

@@ -1,5 +1,6 @@
 #include "runtime/arm/policy_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -36,7 +37,8 @@ PolicyRunner::PolicyRunner(const model::Domain& domain, const model::Scene& scen
 StepStatus PolicyRunner::start(sim::World& world) {
   if (started_) return report_.status;
   started_ = true;
-  report_.start_time = report_.end_time = world.time();
+  report_.start_time = report_.end_time = window_start_time_ = world.time();
+  attempts_at_start_ = window_start_attempts_ = world.statistics().attempts;
   const std::string& name = domain_.nameOf(policy_.name);
   if (binding_.objects.size() != policy_.params.size())
     return fail(world, "policy '" + name + "' takes " + std::to_string(policy_.params.size()) +
@@ -61,7 +63,45 @@ StepStatus PolicyRunner::tick(sim::World& world, double dt) {
   if (!started_) return start(world);
   if (report_.status != StepStatus::Running) return report_.status;
   report_.end_time = world.time();
+  if (std::optional<std::string> stalled = watchIntegrator(world)) {
+    if (step_) {
+      step_->halt(world);
+      report_.steps.back().outcome = step_->outcome();
+      report_.steps.back().outcome.reason = *stalled;
+      step_.reset();
+    }
+    return failStep(world, *stalled);
+  }
   return finishStep(world, step_->tick(world, dt));
+}
+
+std::optional<std::string> PolicyRunner::watchIntegrator(const sim::World& world) {
+  const long attempts = world.statistics().attempts;
+  report_.integrator_attempts = attempts - attempts_at_start_;
+  const ArmOptions& options = context_.options();
+  if (options.stall_window <= 0) return std::nullopt;
+  const double elapsed = world.time() - window_start_time_;
+  const long in_window = attempts - window_start_attempts_;
+  // Checked every tick, not only when the window closes: at a stalled rate half a second of
+  // world time is minutes of wall time. Past the window's allowance the window's rate exceeds
+  // the limit whatever comes next, so the cut is the same decision, made sooner.
+  const double allowance = options.max_integrator_rate * options.stall_window;
+  if (options.max_integrator_rate > 0 && static_cast<double>(in_window) > allowance) {
+    const double rate = static_cast<double>(in_window) / std::max(elapsed, 1e-6);
+    report_.peak_integrator_rate = std::max(report_.peak_integrator_rate, rate);
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer,
+                  "the simulation stalled: %ld integrator steps in %.2f s of world time (the "
+                  "limit is %.0f per second); bodies are pressed into each other",
+                  in_window, elapsed, options.max_integrator_rate);
+    return std::string(buffer);
+  }
+  if (elapsed + 1e-9 < options.stall_window) return std::nullopt;
+  report_.peak_integrator_rate =
+      std::max(report_.peak_integrator_rate, static_cast<double>(in_window) / elapsed);
+  window_start_time_ = world.time();
+  window_start_attempts_ = attempts;
+  return std::nullopt;
 }
 
 void PolicyRunner::halt(sim::World& world) {

@@ -41,6 +41,10 @@ struct PolicyReport {
   std::optional<std::size_t> failed_step;  // index into steps
   std::vector<StepReport> steps;           // the steps that started, in order
   double start_time = 0, end_time = 0;     // world time
+  // The integrator's effort while the policy ran: attempted steps in all, and the most per
+  // second of world time over one ArmOptions::stall_window.
+  long integrator_attempts = 0;
+  double peak_integrator_rate = 0;
 };
 
 // "SUCCESS in 5.2 s" / "FAILURE at step 2 ...", then one line per step with its errors.
@@ -79,6 +83,8 @@ class PolicyRunner {
   StepStatus finishStep(sim::World& world, StepStatus status);
   StepStatus failStep(sim::World& world, const std::string& reason);  // the last step failed
   StepStatus fail(sim::World& world, std::string reason);
+  // Updates the integrator's effort in the report; the reason when it exceeds the limit.
+  std::optional<std::string> watchIntegrator(const sim::World& world);
   std::optional<Value> evaluate(const model::PolicyExpr& expr, const EvaluationContext& context,
                                 std::string* error) const;
   std::string render(const model::PolicyExpr& expr, const sim::World& world) const;
@@ -94,6 +100,9 @@ class PolicyRunner {
   std::size_t next_step_ = 0;
   std::unique_ptr<PrimitiveStep> step_;
   PolicyReport report_;
+  long attempts_at_start_ = 0;
+  double window_start_time_ = 0;
+  long window_start_attempts_ = 0;
 };
 
 }  // namespace btgc::arm

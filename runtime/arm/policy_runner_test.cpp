@@ -63,9 +63,11 @@ struct Fixture {
     return domain->policies.at(*domain->findPolicy(name));
   }
   PolicyRunner runner(const char* name, std::vector<sim::BodyIndex> objects,
-                      std::vector<double> hyperparameters = {}) const {
+                      std::vector<double> hyperparameters = {},
+                      const ArmOptions& options = {}) const {
     return PolicyRunner(*domain, *scene, policy(name),
-                        PolicyBinding{std::move(objects), std::move(hyperparameters)});
+                        PolicyBinding{std::move(objects), std::move(hyperparameters)},
+                        standardPrimitives(), options);
   }
 };
 
@@ -139,6 +141,37 @@ TEST_CASE("a step's keypoints are read from the world when the step starts") {
   REQUIRE(r.status == StepStatus::Success);
   CHECK(f.world->heldObject(f.panda) == f.a);
   CHECK(r.steps[2].outcome.target.y() == doctest::Approx(moved.translation().y()).epsilon(1e-3));
+}
+
+// The guard against a trial the physics crawls through (one took 642 s of wall time for 7.5 s
+// of world time): counted in integrator steps per second of world time, so the cut comes at the
+// same world time on every machine.
+TEST_CASE("a policy the integrator crawls through fails as stalled, at the same point each run") {
+  Fixture plain;
+  PolicyRunner plain_grasp = plain.runner("top_grasp", {plain.panda, plain.a});
+  const PolicyReport& normal = plain_grasp.runToCompletion(*plain.world);
+  REQUIRE(normal.status == StepStatus::Success);
+  CHECK(normal.integrator_attempts > 0);
+  CHECK(normal.peak_integrator_rate > 0);
+  // The default limit leaves an ordinary grasp far below it.
+  CHECK(normal.peak_integrator_rate * 4 < ArmOptions{}.max_integrator_rate);
+
+  ArmOptions strict;
+  strict.max_integrator_rate = normal.peak_integrator_rate / 2;
+  std::vector<double> cut_times;
+  for (int run = 0; run < 2; ++run) {
+    Fixture f;
+    PolicyRunner grasp = f.runner("top_grasp", {f.panda, f.a}, {}, strict);
+    const PolicyReport& r = grasp.runToCompletion(*f.world);
+    INFO(describe(r));
+    CHECK(r.status == StepStatus::Failure);
+    REQUIRE(r.failed_step);
+    CHECK(r.reason.find("the simulation stalled") != std::string::npos);
+    CHECK(r.steps.at(*r.failed_step).outcome.reason.find("stalled") != std::string::npos);
+    CHECK(r.end_time - r.start_time < normal.end_time - normal.start_time);
+    cut_times.push_back(r.end_time);
+  }
+  CHECK(cut_times[0] == cut_times[1]);
 }
 
 TEST_CASE("a reach to an unreachable point fails with an IK reason") {

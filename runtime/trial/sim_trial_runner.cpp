@@ -388,6 +388,8 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
   result.first_true.assign(first_true.begin(), first_true.end());
   result.policy_succeeded = report.status == arm::StepStatus::Success;
   result.failure_reason = report.reason;
+  result.integrator_attempts = report.integrator_attempts;
+  result.peak_integrator_rate = report.peak_integrator_rate;
   double error = 0;
   for (const arm::StepReport& s : report.steps)
     if (s.outcome.has_target) error = std::max(error, s.outcome.position_error);
