@@ -4,9 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "compiler/ground/consistency.h"
 #include "compiler/ground/ground.h"
@@ -170,14 +168,13 @@ TEST_CASE("the same request and seed give the same trial") {
   CHECK(one.start == two.start);
   CHECK(one.end == two.end);
   CHECK(one.policy_succeeded == two.policy_succeeded);
+  // The stall guard counts integrator steps because they repeat exactly, unlike wall time.
+  CHECK(one.integrator_attempts > 0);
+  CHECK(one.integrator_attempts == two.integrator_attempts);
+  CHECK(one.peak_integrator_rate == two.peak_integrator_rate);
 }
 
-std::string exampleText(const std::string& file) {
-  std::ifstream in(std::string(BTGC_SOURCE_ROOT) + "/examples/" + file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ground::testing::exampleText;
 
 TEST_CASE("a start with the bin in both hands is set up as lifted together, and placing works") {
   Sim sim(exampleText("storage.btg"));
