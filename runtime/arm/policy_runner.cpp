@@ -64,6 +64,7 @@ StepStatus PolicyRunner::tick(sim::World& world, double dt) {
   if (report_.status != StepStatus::Running) return report_.status;
   report_.end_time = world.time();
   if (std::optional<std::string> stalled = watchIntegrator(world)) {
+    report_.stalled = true;
     if (step_) {
       step_->halt(world);
       report_.steps.back().outcome = step_->outcome();

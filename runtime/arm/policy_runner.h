@@ -45,6 +45,7 @@ struct PolicyReport {
   // second of world time over one ArmOptions::stall_window.
   long integrator_attempts = 0;
   double peak_integrator_rate = 0;
+  bool stalled = false;  // failed because the integrator exceeded ArmOptions::max_integrator_rate
 };
 
 // "SUCCESS in 5.2 s" / "FAILURE at step 2 ...", then one line per step with its errors.

@@ -405,7 +405,8 @@ TrialResult SimTrialRunner::Impl::run(const TrialRequest& request) const {
     result.errors.push_back(
         {"unfinished_fraction", 1 - done / static_cast<double>(policy.steps.size())});
   }
-  world->settle(options.settle_after);
+  // After a stall the bodies are still pressed into each other: settling would crawl on.
+  if (!report.stalled) world->settle(options.settle_after);
   result.simulated_seconds = world->time() - t0;
   result.end = senseAll(domain, set, *world, sensor, sensed);
   return result;

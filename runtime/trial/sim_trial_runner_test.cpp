@@ -10,6 +10,7 @@
 #include "compiler/ground/ground.h"
 #include "compiler/ground/report.h"
 #include "compiler/ground/testing/ground_test_util.h"
+#include "runtime/arm/arm_run_context.h"
 
 namespace btgc::trial {
 namespace {
@@ -295,4 +296,38 @@ TEST_CASE("a door opened from a set-up start, and one asked to open beyond the a
   CHECK(unfinished(farther) < 1);
 }
 
+}  // namespace btgc::trial
+
+namespace btgc::trial {
+namespace {
+
+// Tidy Home from absent models, seed 1 (session 16): a probe of TopGrasp without Clear(x) closed
+// the gripper on the 1.5 cm pen with the 18 cm banana lying across it, and the integrator crawled:
+// 739 s of wall time for 7.5 s of world time. The same start and seed now stall within a tenth
+// of a second of world time after the gripper starts to close, and the trial ends there (no
+// settling afterwards, which would crawl on).
+TEST_CASE("a grasp that presses the pen under the banana into the table fails as stalled") {
+  Sim sim(exampleText("tidy_home_bare.btg"));
+  TrialRequest r;
+  r.policy = *sim.domain->findPolicy("top_grasp");
+  r.objects = {sim.object("fetch"), sim.object("pen")};
+  r.hyperparameters = {0.14727238727924485, 0.0};  // approach, yaw: the probe's draw
+  r.start = {sim.literal("On", {"book", "table"}),  sim.literal("On", {"banana", "pen"}),
+             sim.literal("On", {"pen", "table"}),   sim.literal("HandEmpty", {"fetch"}),
+             sim.literal("InReach", {"fetch", "table"})};
+  r.randomize_others = false;
+  for (const char* name : {"On", "Holding", "HandEmpty"})
+    r.closed.push_back(*sim.domain->findPredicate(name));
+  r.seed = 4989533790749604642ull;
+  TrialResult t = sim.runner->run(r);
+  INFO(t.failure_reason);
+  REQUIRE(t.realized);
+  CHECK(t.start.holds(sim.atom("On", {"banana", "pen"})));
+  CHECK_FALSE(t.policy_succeeded);
+  CHECK(t.failure_reason.find("close(fetch): the simulation stalled") != std::string::npos);
+  CHECK(t.peak_integrator_rate > arm::ArmOptions{}.max_integrator_rate);
+  CHECK(t.simulated_seconds < 7.5);
+}
+
+}  // namespace
 }  // namespace btgc::trial
