@@ -351,7 +351,9 @@ int RunRun(const RunCommandOptions& given, DriverContext& context) {
   const bool success = result.status == bt::NodeStatus::Success && unmet.empty();
   out << (success ? "SUCCESS" : "FAILURE") << " after " << seconds(result.time, 0)
       << " of simulated time (" << result.ticks << (result.ticks == 1 ? " tick)" : " ticks)");
-  if (result.timed_out)
+  if (!result.fault.empty())
+    out << ": " << result.fault;
+  else if (result.timed_out)
     out << ": the time limit of " << options.max_time << " s passed";
   else if (result.status == bt::NodeStatus::Failure)
     out << ": the tree failed";

@@ -46,6 +46,9 @@ class Backend {
   // The backend's clock (s). The tick loop calls advance() between ticks; no wall clock anywhere.
   virtual double time() const = 0;
   virtual void advance(double dt) = 0;
+  // Non-empty when the world cannot go on (a simulation that stalled): the run stops there, as
+  // a FAILURE with this reason, instead of ticking on (or settling) in that world.
+  virtual std::string fault() const { return {}; }
   // Extra fields for a trace line (joint values, object poses, the symbolic state...).
   virtual void addTraceFields(nlohmann::ordered_json& line) const {}
 };
@@ -167,6 +170,7 @@ struct RunOptions {
 struct RunResult {
   NodeStatus status = NodeStatus::Idle;  // SUCCESS or FAILURE of the root; RUNNING on time-out
   bool timed_out = false;
+  std::string fault;  // the backend's fault() that stopped the run
   std::size_t ticks = 0;
   double time = 0;  // backend time at the last tick
 };

@@ -2,6 +2,7 @@
 // conditions and actions do exactly what a test says, tick by tick.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -101,7 +102,10 @@ class ScriptedBackend final : public Backend {
     time_ += dt;
     ++tick;
   }
+  std::string fault() const override { return tick >= fault_from_tick ? fault_reason : ""; }
   std::map<std::uint32_t, int> evaluations;
+  std::size_t fault_from_tick = std::numeric_limits<std::size_t>::max();  // fault() is fault_reason from this tick on
+  std::string fault_reason = "the simulation stalled";
 
  private:
   class Run final : public ActionRun {

@@ -20,7 +20,11 @@ RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
     result.status = context.tickOnce();
     ++result.ticks;
     const bool running = result.status == NodeStatus::Running;
-    if (running && backend.time() + options.tick_period > deadline) {
+    result.fault = backend.fault();
+    if (!result.fault.empty()) {
+      if (running) context.haltTree();
+      result.status = NodeStatus::Failure;
+    } else if (running && backend.time() + options.tick_period > deadline) {
       result.timed_out = true;
       context.haltTree();  // stops running policies; the halts join this tick's changes
     }
@@ -28,6 +32,7 @@ RunResult run(const Tree& tree, Backend& backend, const RunOptions& options,
       observer->onTick(
           context, TickRecord{result.ticks, result.time, result.status, &context.lastChanges()});
     }
+    if (!result.fault.empty()) break;
     if (result.status == NodeStatus::Failure && !settled && options.settle_time > 0 &&
         backend.time() + options.settle_time < deadline) {
       settled = true;  // once: a failure that persists after the world came to rest is final

@@ -38,6 +38,24 @@ TEST_CASE("a run past its time limit stops with RUNNING and halts the running ac
   CHECK(b.log == std::vector<std::string>{"t1 start A0", "t11 halt A0"});
 }
 
+TEST_CASE("a backend's fault stops the run at once as a FAILURE and halts the running action") {
+  // A stalled simulation: ticking on, or settling after the failure, would crawl on in it.
+  ScriptedBackend b;
+  b.actions[0] = {1000, NodeStatus::Success};
+  b.fault_from_tick = 3;
+  Tree tree(rseq({act(0)}));
+  RunOptions options;
+  options.tick_period = 0.1;
+  options.settle_time = 1.0;
+  const RunResult result = run(tree, b, options);
+  CHECK(result.status == NodeStatus::Failure);
+  CHECK(result.fault == "the simulation stalled");
+  CHECK_FALSE(result.timed_out);
+  CHECK(result.ticks == 3);
+  CHECK(result.time == doctest::Approx(0.2));  // no settling after the fault
+  CHECK(b.log == std::vector<std::string>{"t1 start A0", "t3 halt A0"});
+}
+
 TEST_CASE("with a settle time, a FAILURE waits once for the world before it is final") {
   // The goal (C0) is sensed one advance after its precondition (C1) failed: without settling the
   // run fails at tick 1; with it, the world advances and the next tick sees the goal.

@@ -107,7 +107,10 @@ class PolicyActionRun final : public bt::ActionRun {
 
   // Advances this execution's policy after the world advanced dt.
   void controlTick(double dt) {
-    if (runner_->status() == arm::StepStatus::Running) runner_->tick(backend_.world_, dt);
+    if (runner_->status() != arm::StepStatus::Running) return;
+    runner_->tick(backend_.world_, dt);
+    if (runner_->report().stalled && backend_.fault_.empty())
+      backend_.fault_ = runner_->report().reason;
   }
 
  private:
@@ -170,7 +173,7 @@ void PhysicalBackend::advance(double dt) {
   const double period = options_.arm.control_period;
   const int steps = std::max(1, static_cast<int>(std::lround(dt / period)));
   const double h = dt / steps;
-  for (int i = 0; i < steps; ++i) {
+  for (int i = 0; i < steps && fault_.empty(); ++i) {
     world_.advance(h);
     // A copy: a policy that finishes does not unregister until the BT ticks it.
     for (PolicyActionRun* run : std::vector<PolicyActionRun*>(running_)) run->controlTick(h);

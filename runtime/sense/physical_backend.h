@@ -53,7 +53,9 @@ class PhysicalBackend final : public bt::Backend {
   bool holds(const model::BtNode& condition) override;
   std::unique_ptr<bt::ActionRun> startAction(const model::BtNode& action) override;
   double time() const override;
+  // Stops advancing once a policy run stalled the simulation (fault()).
   void advance(double dt) override;
+  std::string fault() const override { return fault_; }
   // "robots": {name: {"q": [...], "gripper": width}}, "objects": {name: [x, y, z, qw, qx, qy, qz]}
   void addTraceFields(nlohmann::ordered_json& line) const override;
 
@@ -77,6 +79,7 @@ class PhysicalBackend final : public bt::Backend {
   std::vector<ExecutionRecord> executions_;
   std::vector<std::string> unsensed_;
   std::function<void(sim::World&, double)> disturbance_;
+  std::string fault_;  // the reason of the policy run that stalled the simulation
 };
 
 }  // namespace btgc::sense
