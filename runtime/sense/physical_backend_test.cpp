@@ -100,6 +100,33 @@ TEST_CASE("a planned-shape tree stacks a on b in simulation, with On sensed from
   CHECK(backend.unsensed().empty());
 }
 
+// The stall guard in a tree run: the limit lowered below what an ordinary grasp needs, so the
+// first action stalls (runtime/trial has the real stall, the pen pressed under the banana). The
+// world stops where the policy stopped, and the run ends there: no settling, no other action.
+TEST_CASE("a policy run that stalls the simulation ends the tree run at once with the reason") {
+  Example blocks("blocks.btg");
+  PredicateSensor sensor(*blocks.domain, *blocks.set);
+  std::unique_ptr<sim::World> world = blocks.world();
+  PhysicalOptions physical;
+  physical.arm.max_integrator_rate = 200;  // an ordinary grasp peaks near 1,000 per second
+  PhysicalBackend backend(*world, sensor, physical);
+  bt::Tree tree(TreeBuilder{blocks}.stack("a", "b"), {blocks.domain.get(), blocks.set});
+  bt::RunOptions options;
+  options.max_time = 40;
+  options.settle_time = 0.5;
+  const bt::RunResult result = bt::run(tree, backend, options);
+  INFO(describe(backend));
+  CHECK(result.status == bt::NodeStatus::Failure);
+  CHECK_FALSE(result.timed_out);
+  CHECK(result.fault.find("the simulation stalled") != std::string::npos);
+  REQUIRE(backend.executions().size() == 1);
+  CHECK(backend.executions()[0].action == "Pick(panda, a, table)");
+  CHECK(backend.executions()[0].reason.find("the simulation stalled") != std::string::npos);
+  // Cut within the first window (100 steps), and the run ended there.
+  CHECK(result.time < 0.5);
+  CHECK(world->time() == doctest::Approx(result.time).epsilon(0.02));
+}
+
 TEST_CASE("a disturbed run recovers through reactivity: a block knocked out of the hand") {
   Example blocks("blocks.btg");
   PredicateSensor sensor(*blocks.domain, *blocks.set);
