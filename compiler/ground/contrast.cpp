@@ -418,9 +418,10 @@ std::vector<PreconditionEvidence> typedPreconditions(const GroundingContext& ctx
     const auto consistent_of_type = static_cast<std::size_t>(std::count_if(
         of_type.begin(), of_type.end(), [](const JudgedTrial& j) { return j.verdict.consistent; }));
     if (others == 0 || consistent_of_type < 2) continue;
-    // A hypothesis on part of the evidence: only positive literals (not Clear(s) from three
-    // trials of one type said "the surface left must be occupied").
-    std::vector<PreconditionEvidence> found = missingPreconditions(ctx, schema, model, of_type, every_failure);
+    // A hypothesis on part of the evidence: only positive literals (from four drives away from
+    // fixtures, not Clear(s) said "drive only to a surface something stands on").
+    std::vector<PreconditionEvidence> found =
+        missingPreconditions(ctx, schema, model, of_type, every_failure);
     if (found.empty() || std::any_of(found.begin(), found.end(), [](const PreconditionEvidence& e) {
           return e.literal.negated;
         }))

@@ -107,7 +107,8 @@ RefinementProposal refine(const GroundingContext& ctx, std::uint32_t schema,
   // ---- missing preconditions: contrast the starts of consistent and inconsistent trials
   std::vector<PreconditionEvidence> missing =
       missingPreconditions(ctx, schema, next, judged, pooled);
-  if (missing.empty() && !good.empty()) missing = typedPreconditions(ctx, schema, next, judged, pooled);
+  if (missing.empty() && !good.empty())
+    missing = typedPreconditions(ctx, schema, next, judged, pooled);
   for (const PreconditionEvidence& p : missing) {
     next.pre.push_back(p.literal);
     change("added precondition", literalText(ctx.domain, decl, p.literal), p.evidence);
