@@ -591,6 +591,14 @@ std::size_t ContextualProposer::useContext(GroundingContext& ctx, const PlanChec
   for (const plan::MissingAchiever& m : f.context.missing_achievers) needed.push_back(m.literal);
   for (const GroundLiteral& g : f.context.unreachable_goals) needed.push_back(g);
   for (const GroundLiteral& g : f.context.impossible_goals) needed.push_back(g);
+  // Two goals that never hold together: the way to one undoes the other, and no action makes
+  // that true again (the banana goes into the fridge through its open door, and IsClosed(fridge)
+  // held only at the start; a close learned from doors already shut adds nothing). Of the pair,
+  // the literal some model adds already is not sought; the other is.
+  for (const auto& [first, second] : f.context.conflicting_goals) {
+    needed.push_back(first);
+    needed.push_back(second);
+  }
   for (const GroundLiteral& g : needed) {
     if (g.negated) continue;
     proposed += seekAchiever(ctx, f.task_set, g, budget);

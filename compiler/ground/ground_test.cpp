@@ -237,6 +237,27 @@ TEST_CASE("Cook Meal without action models grounds from its policy templates") {
   }
 }
 
+TEST_CASE("a goal that the way to another goal undoes is sought from the policy that restores it") {
+  // Tidy Home's hard task: the banana into the fridge, and the fridge closed. Opening the door
+  // deletes IsClosed(fridge), so with a Close that adds nothing the two goals never hold
+  // together and no literal is missing an achiever: the pair itself says which is. (In
+  // Simbody, a close learned from doors already shut added nothing.)
+  std::string source = exampleText("tidy_home.btg");
+  const std::string written = "  add: IsClosed(c);\n";
+  const std::size_t at = source.find(written);
+  REQUIRE(at != std::string::npos);
+  source.replace(at, written.size(), "  add: HandEmpty(r);\n");
+  auto d = checkText(source);
+  for (std::uint64_t seed : {1, 2}) {
+    CAPTURE(seed);
+    GroundOptions options;
+    options.seed = seed;
+    GroundResult r = groundFake(*d, options);
+    CHECK(r.complete);
+    CHECK(text(r, action(r, *r.domain, "Close")).find("add: IsClosed(c)") != std::string::npos);
+  }
+}
+
 TEST_CASE("Storage, Tidy Home, Pour, Handover and Cook Meal ground where one rule each decides") {
   // Seeds whose grounding turned on one rule (under a second each), from absent models or holes:
   struct Case {
