@@ -27,9 +27,10 @@ TEST_CASE("std/manipulation.btg: types, senses, primitives, predicates, policies
   CHECK(types[4]->keypoints[0].text == "grasp");
   CHECK(declsOf<ast::SenseDecl>(p.ast).size() == 5);
   auto primitives = declsOf<ast::PrimitiveDecl>(p.ast);
-  REQUIRE(primitives.size() == 8);
-  CHECK(primitives[6]->name.text == "above");
-  CHECK(primitives[6]->result->text == "point");
+  REQUIRE(primitives.size() == 9);
+  CHECK(primitives[6]->name.text == "require_empty");
+  CHECK(primitives[7]->name.text == "above");
+  CHECK(primitives[7]->result->text == "point");
   CHECK(!primitives[0]->result);
   auto predicates = declsOf<ast::PredicateDecl>(p.ast);
   REQUIRE(predicates.size() == 5);
@@ -57,9 +58,9 @@ TEST_CASE("std/manipulation.btg: types, senses, primitives, predicates, policies
   const auto& grasp = std::get<ast::KeypointExpr>(only(above.args[0]).node);
   CHECK(grasp.object.text == "x");
   CHECK(grasp.keypoint.text == "grasp");
-  CHECK(p.where(grasp.span) == "46:18");
-  CHECK(p.where(reach.span) == "46:3");
-  CHECK(p.where(reach.args[2]->span()) == "46:38");
+  CHECK(p.where(grasp.span) == "49:18");
+  CHECK(p.where(reach.span) == "49:3");
+  CHECK(p.where(reach.args[2]->span()) == "49:38");
 }
 
 TEST_CASE("examples/blocks.btg: actions, scene and task set") {

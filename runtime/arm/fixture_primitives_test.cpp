@@ -58,6 +58,24 @@ TEST_CASE("open_door swings the cabinet door open; it stays; close_door shuts it
   CHECK(k.door() < 5 * M_PI / 180);
 }
 
+TEST_CASE("door and switch policies refuse a full hand and keep what it holds") {
+  // Opening the hand for the handle would drop the block: the trial would show a door opened
+  // and an object lost, and grounding learn "open the door by dropping what you carry".
+  Kitchen k;
+  k.world->placeInHand(k.panda, k.a);
+  const double shut = k.door();
+  for (const char* policy : {"open_door", "close_door"}) {
+    CAPTURE(policy);
+    const PolicyReport report = k.run(policy, {k.panda, k.cabinet});
+    CHECK(report.status == StepStatus::Failure);
+    CHECK(report.reason.find("require_empty: the hand holds 'a'") != std::string::npos);
+  }
+  CHECK(k.run("press_switch", {k.panda, k.lamp}).status == StepStatus::Failure);
+  CHECK(k.world->heldObject(k.panda) == k.a);
+  CHECK(k.door() == doctest::Approx(shut).epsilon(1e-6));
+  CHECK_FALSE(k.world->switchedOn(k.lamp));
+}
+
 TEST_CASE("a door pushed further than its stop is shut; a shut one pushed stays shut") {
   // close_door's swing is relative: 110 deg from a door open 60 deg ends at the stop, not in a
   // hand straining past it; from a shut door it does not move.

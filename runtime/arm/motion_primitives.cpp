@@ -184,6 +184,21 @@ class Wait : public PrimitiveStep {
   double seconds_, elapsed_ = 0;
 };
 
+class RequireEmpty : public PrimitiveStep {
+ public:
+  explicit RequireEmpty(sim::BodyIndex robot) : robot_(robot) {}
+  StepStatus start(sim::World& world, ArmRunContext&) override {
+    if (const auto held = world.heldObject(robot_))
+      return finish(StepStatus::Failure, "require_empty: the hand holds '" + world.name(*held) +
+                                             "'; the policy needs it empty");
+    return finish(StepStatus::Success);
+  }
+  StepStatus tick(sim::World&, double) override { return outcome_.status; }
+
+ private:
+  sim::BodyIndex robot_;
+};
+
 }  // namespace
 
 std::unique_ptr<PrimitiveStep> makeOpen(sim::BodyIndex robot) {
@@ -203,5 +218,9 @@ std::unique_ptr<PrimitiveStep> makeRetreat(sim::BodyIndex robot, double distance
   return std::make_unique<StraightMove>("retreat", robot, distance, true);
 }
 std::unique_ptr<PrimitiveStep> makeWait(double seconds) { return std::make_unique<Wait>(seconds); }
+
+std::unique_ptr<PrimitiveStep> makeRequireEmpty(sim::BodyIndex robot) {
+  return std::make_unique<RequireEmpty>(robot);
+}
 
 }  // namespace btgc::arm

@@ -1,4 +1,4 @@
-// The standard steps behind open, close, reach, lift, retreat and wait. Used by the registry
+// The standard steps behind open, close, reach, lift, retreat, wait and require_empty. Used by the registry
 // (primitive.cpp) and by tests; policy code reaches them through the registry by name.
 #pragma once
 
@@ -23,5 +23,9 @@ std::unique_ptr<PrimitiveStep> makeLift(sim::BodyIndex robot, double distance);
 std::unique_ptr<PrimitiveStep> makeRetreat(sim::BodyIndex robot, double distance);
 // Nothing moves on purpose for `seconds`.
 std::unique_ptr<PrimitiveStep> makeWait(double seconds);
+// A check, no motion: fails at once when the hand holds an object. A policy that takes a handle
+// or presses with the fingers starts with it, so that it refuses rather than opening the hand
+// and dropping what it carries.
+std::unique_ptr<PrimitiveStep> makeRequireEmpty(sim::BodyIndex robot);
 
 }  // namespace btgc::arm

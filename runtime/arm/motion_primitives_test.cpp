@@ -130,6 +130,21 @@ TEST_CASE("lifting a mass beyond the torque limits fails instead of pretending")
   MESSAGE("15 kg lift: " << lift->outcome().reason);
 }
 
+TEST_CASE("require_empty refuses a full hand at once and lets an empty one through unmoved") {
+  // A door or switch policy starts with it: opening the hand for the handle would drop what it
+  // carries, and the trial would "open the door" while losing the object.
+  Table t;
+  ArmRunContext context;
+  auto empty = makeRequireEmpty(t.panda);
+  CHECK(empty->start(*t.world, context) == StepStatus::Success);
+  CHECK(t.world->time() == 0);
+  t.world->placeInHand(t.panda, t.a);
+  auto full = makeRequireEmpty(t.panda);
+  CHECK(full->start(*t.world, context) == StepStatus::Failure);
+  CHECK(full->outcome().reason == "require_empty: the hand holds 'a'; the policy needs it empty");
+  CHECK(t.world->heldObject(t.panda) == t.a);
+}
+
 TEST_CASE("wait lets time pass") {
   Table t;
   ArmRunContext context;

@@ -131,6 +131,10 @@ void registerStandardPrimitives(PrimitiveRegistry& registry) {
                  if (!expect("wait", a, {K::Number}, e)) return nullptr;
                  return makeWait(a[0].number);
                }));
+  registry.add("require_empty", step([](const Args& a, std::string* e) -> StepPointer {
+                 if (!expect("require_empty", a, {K::Body}, e)) return nullptr;
+                 return makeRequireEmpty(a[0].body);
+               }));
   registry.add("above", value([](const Args& a, const EvaluationContext&,
                                  std::string* e) -> std::optional<Value> {
                  if (!expect("above", a, {K::Point, K::Number}, e)) return std::nullopt;

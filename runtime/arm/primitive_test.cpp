@@ -7,8 +7,8 @@ namespace {
 
 TEST_CASE("the standard registry names the primitives of std/manipulation.btg and household.btg") {
   const PrimitiveRegistry& registry = standardPrimitives();
-  for (const char* step : {"open", "close", "reach", "lift", "retreat", "wait", "swing", "pull",
-                           "push", "press"})
+  for (const char* step : {"open", "close", "reach", "lift", "retreat", "wait", "require_empty",
+                           "swing", "pull", "push", "press"})
     CHECK(registry.find(step)->make_step);
   for (const char* value : {"above", "place_point", "inside_point", "out_of"})
     CHECK(registry.find(value)->compute);
