@@ -993,6 +993,77 @@ action Place(r: arm, x: movable, s: surface) {
   CHECK(g.result.feedback_cycles == 0);
 }
 
+TEST_CASE("a type split survives a rare success of the other type") {
+  // Place over x: movable, one arm: the two heavy bins fail, blocks and the light bin do not.
+  // No literal says which bin is light, and one success among the bins is no situation of its
+  // own (in Simbody, a drive to food on a small stand finds a place in front of it, to food on
+  // a table none: Cook Meal from absent models had no copy and nothing else to try). So the
+  // copy for blocks is proposed; the second light bin makes the bins' rate too high for it.
+  std::shared_ptr<const model::Domain> domain = checkText(R"(
+domain heavy;
+import "std/household.btg";
+scene bench {
+  robot arm: arm = urdf("robots/panda.urdf") at (0, 0, 0);
+  fixture table: place = box(50cm, 80cm, 4cm) at (0.4, 0, -0.02);
+  fixture shelf: place = box(30cm, 30cm, 4cm) at (0.3, 0.5, 0.2);
+  object cube: block = box(4cm, 4cm, 4cm) at (0.4, -0.1, 0.02) mass 0.1kg;
+  object crate: bin = box(20cm, 20cm, 10cm) at (0.4, 0.15, 0.05) mass 1kg;
+  object tub: bin = box(20cm, 20cm, 10cm) at (0.2, 0.15, 0.05) mass 1kg;
+  object pail: bin = box(20cm, 20cm, 10cm) at (0.2, -0.15, 0.05) mass 1kg;
+}
+tasks Carry in bench {
+  init: HandEmpty(arm), InReach(arm, table), InReach(arm, shelf);
+  task shelve: goal On(cube, shelf);
+}
+action Place(r: arm, x: movable, s: surface) {
+  pre: Holding(r, x), InReach(r, s);
+  add: On(x, s), HandEmpty(r);
+  del: Holding(r, x), Clear(s);
+  policy: place_on;
+}
+)");
+  for (bool second_light : {false, true}) {
+    CAPTURE(second_light);
+    TabletopRules rules;
+    rules.heavy = second_light ? std::set<std::string>{"crate"} : std::set<std::string>{"crate", "tub"};
+    HandRun run(*domain, rules);
+    GroundingContext& ctx = run.ctx;
+    const std::uint32_t place = run.schema("Place");
+    const model::ObjectIndex arm = run.object("arm"), shelf = run.object("shelf");
+    const model::ObjectIndex table = run.object("table");
+    auto placeOf = [&](const std::string& x) {
+      const model::ObjectIndex o = run.object(x);
+      std::vector<model::GroundLiteral> start{run.atom("Holding", {arm, o}),
+                                              run.atom("InReach", {arm, shelf}),
+                                              run.atom("InReach", {arm, o}),
+                                              run.atom("Clear", {shelf})};
+      for (const char* other : {"cube", "crate", "tub", "pail"}) {
+        start.push_back(run.atom("Clear", {run.object(other)}));
+        if (other != x) start.push_back(run.atom("On", {run.object(other), table}));
+      }
+      return run.trial(place, {arm, o, shelf}, start);
+    };
+    std::vector<TrialPlan> plans;
+    for (int i = 0; i < 4; ++i) plans.push_back(placeOf("cube"));
+    for (const char* bin : {"crate", "crate", "tub", "tub", "pail"}) plans.push_back(placeOf(bin));
+    REQUIRE(ctx.run(plans).size() == plans.size());
+    const ActionModel written = ctx.schemas[place].schema.given();
+    std::size_t consistent = 0;
+    for (const JudgedTrial& j : judgeTrials(ctx, place, written, ctx.schemas[place].trials))
+      consistent += j.verdict.consistent;
+    REQUIRE(consistent == (second_light ? 7 : 5));
+    VerificationOutcome outcome;
+    outcome.policy = ctx.schemas[place].schema.decl.policies.front();
+    std::unique_ptr<ModelProposer> proposer = makeContextualProposer();
+    const RefinementProposal r = proposer->refine(ctx, place, written, outcome);
+    CHECK_FALSE(r.model);  // no change to the model explains the failures
+    bool split = false;
+    for (const Refinement& r : ctx.refinements)
+      split = split || (r.kind == "specialized" && r.change == "Place_block (x: block)");
+    CHECK(split == !second_light);
+  }
+}
+
 TEST_CASE("a literal that separates the failures of one type only is added, then freed for the others") {
   // The written Place of pour.btg has no Clear(s). Placed onto a carton with a cup on it, the
   // other carton lands on the cup; onto a table (which is never clear) it lands on the table.
