@@ -88,14 +88,10 @@ void ContextualProposer::splitByType(GroundingContext& ctx, std::uint32_t schema
   if (!split || split->consistent < kMinTypeSplitEvidence) return;
   std::size_t consistent = 0;
   for (const JudgedTrial& j : judged) consistent += j.verdict.consistent;
-  // Not when other types succeed often: then a literal of a narrower type may be what decides
-  // (a press starts an appliance only with its door shut, and c: fixture has no IsClosed(c)),
-  // and a copy for one type would leave the others without the effect. A rare success is no
-  // such situation: a drive to a cup on a small stand finds a place in front of it, to one on
-  // a table finds none (Cook Meal from absent models in Simbody: NavigateTo consistent in 6/6
-  // trials to fixtures, 2/8 to food, and before, no copy and nothing else to try).
-  const std::size_t others = judged.size() - split->trials;
-  if (4 * (consistent - split->consistent) > others) return;
+  // Not when other types succeed sometimes: then a literal of a narrower type may be what
+  // decides (a press starts an appliance only with its door shut, and c: fixture has no
+  // IsClosed(c)), and a copy for one type would leave the others without the effect.
+  if (consistent != split->consistent) return;
   const std::string name = ctx.schemas[schema].schema.name(ctx.domain);
   const std::string param =
       ctx.domain.nameOf(ctx.schemas[schema].schema.decl.params[split->param].name);
