@@ -70,7 +70,7 @@ TEST_CASE("open_door swings the cabinet door open; it stays; close_door shuts it
 }
 
 TEST_CASE("a door policy that starts with require_empty refuses a full hand and keeps the block") {
-  // open_door opens the fingers first and drops what they hold; careful_open (below) asks
+  // open_door opens the fingers first and drops what they hold; careful_open (kSource) asks
   // first. (The stdlib's door and switch policies do not: with them refusing, Tidy Home from
   // holes in Simbody lost its Place at seeds 1 and 2; docs/grounding.md, session 18.)
   Kitchen k;

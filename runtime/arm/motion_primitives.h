@@ -1,5 +1,6 @@
-// The standard steps behind open, close, reach, lift, retreat, wait and require_empty. Used by the registry
-// (primitive.cpp) and by tests; policy code reaches them through the registry by name.
+// The standard steps behind open, close, reach, lift, retreat, wait and require_empty. Used by
+// the registry (primitive.cpp) and by tests; policy code reaches them through the registry by
+// name.
 #pragma once
 
 #include <memory>
@@ -23,9 +24,9 @@ std::unique_ptr<PrimitiveStep> makeLift(sim::BodyIndex robot, double distance);
 std::unique_ptr<PrimitiveStep> makeRetreat(sim::BodyIndex robot, double distance);
 // Nothing moves on purpose for `seconds`.
 std::unique_ptr<PrimitiveStep> makeWait(double seconds);
-// A check, no motion: fails at once when the hand holds an object. A policy that takes a handle
-// or presses with the fingers starts with it, so that it refuses rather than opening the hand
-// and dropping what it carries.
+// A check, no motion: fails at once when the hand holds an object. For a policy that takes a
+// handle or presses with the fingers, so that it can refuse rather than open the hand and drop
+// what it carries.
 std::unique_ptr<PrimitiveStep> makeRequireEmpty(sim::BodyIndex robot);
 
 }  // namespace btgc::arm

@@ -131,8 +131,8 @@ TEST_CASE("lifting a mass beyond the torque limits fails instead of pretending")
 }
 
 TEST_CASE("require_empty refuses a full hand at once and lets an empty one through unmoved") {
-  // A door or switch policy starts with it: opening the hand for the handle would drop what it
-  // carries, and the trial would "open the door" while losing the object.
+  // For a door or switch policy of one's own: opening the hand for the handle would drop what
+  // it carries, and the trial would "open the door" while losing the object.
   Table t;
   ArmRunContext context;
   auto empty = makeRequireEmpty(t.panda);
